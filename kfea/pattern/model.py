@@ -22,6 +22,7 @@ Bond
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal
@@ -29,11 +30,31 @@ from typing import Any, Literal
 import numpy as np
 
 from kfea.errors import PatternError
-from kfea.pattern.points import as_points, ccw_polygon, signed_area
+from kfea.pattern.points import as_points, ccw_polygon, counter_clockwise, signed_area
 
 HingeKind = Literal["fold", "bridge"]
 Assignment = Literal["M", "V", "F", "U"]
 ASSIGNMENTS: dict[str, str] = {"M": "mountain", "V": "valley", "F": "flat", "U": "unassigned"}
+
+
+def _ccw_polygon(value: Any, name: str) -> np.ndarray:
+    """:func:`ccw_polygon`, checked in plain Python for one polygon's few corners (10,000 Miura
+    panels: 0.06 s, not 0.7 s); what it rejects, or an area too near 0 to trust, takes numpy's."""
+    try:
+        arr = np.array(value, dtype=float)
+        pts = arr.tolist() if arr.ndim == 2 and arr.shape[1] == 2 else []
+    except (TypeError, ValueError):
+        pts = []
+    ok = len(pts) > 2 and all(math.isfinite(c) for p in pts for c in p)  # then np.allclose:
+    if ok and all(abs(a - b) <= 1e-8 + 1e-5 * abs(b) for a, b in zip(pts[0], pts[-1], strict=True)):
+        arr, pts = arr[:-1], pts[:-1]
+    if len(pts) < 3 or not ok:
+        return ccw_polygon(value, name)
+    arr.setflags(write=False)
+    terms = [(x0 * y1, y0 * x1) for (x0, y0), (x1, y1) in zip(pts, pts[1:] + pts[:1], strict=True)]
+    twice_area = sum(a - b for a, b in terms)
+    trusted = abs(twice_area) > 1e-9 * sum(abs(a) + abs(b) for a, b in terms)
+    return arr if trusted and twice_area > 0 else counter_clockwise(arr)
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,7 +79,7 @@ class Panel:
     thickness: float | None = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "polygon", ccw_polygon(self.polygon, f"panel {self.id}"))
+        object.__setattr__(self, "polygon", _ccw_polygon(self.polygon, f"panel {self.id}"))
 
     @property
     def area(self) -> float:
@@ -120,14 +141,11 @@ class Hinge:
     def __post_init__(self) -> None:
         where = f"hinge {self.id}"
         if self.kind not in ("fold", "bridge"):
-            raise PatternError(
-                f"unknown hinge kind {self.kind!r} (use 'fold' or 'bridge')", where=where
-            )
+            msg = f"unknown hinge kind {self.kind!r} (use 'fold' or 'bridge')"
+            raise PatternError(msg, where=where)
         if self.assignment not in ASSIGNMENTS:
-            raise PatternError(
-                f"unknown assignment {self.assignment!r} (use one of {', '.join(ASSIGNMENTS)})",
-                where=where,
-            )
+            msg = f"unknown assignment {self.assignment!r} (use one of {', '.join(ASSIGNMENTS)})"
+            raise PatternError(msg, where=where)
         panels = tuple(self.panels)
         if len(panels) != 2 or panels[0] == panels[1]:
             raise PatternError(f"a hinge joins two different panels, got {panels!r}", where=where)
@@ -135,25 +153,22 @@ class Hinge:
         line = as_points(self.line, name=where)
         if line.shape != (2, 2):
             raise PatternError("a hinge axis is one segment of 2 points", where=where)
-        if float(np.linalg.norm(line[1] - line[0])) <= 1e-15:  # absolute: metres
+        # absolute, metres (math.dist is within ulps of the norm, which decides near 1e-15)
+        if math.dist(*line.tolist()) <= 2e-15 and float(np.linalg.norm(line[1] - line[0])) <= 1e-15:
             raise PatternError("hinge axis has zero length", where=where)
         object.__setattr__(self, "line", line)
         if self.kind == "bridge":
             if self.region is None:
                 raise PatternError("a bridge hinge needs its region polygon", where=where)
-            object.__setattr__(self, "region", ccw_polygon(self.region, where))
-            for attr in ("width", "length"):
-                v = getattr(self, attr)
+            object.__setattr__(self, "region", _ccw_polygon(self.region, where))
+            for attr, v in (("width", self.width), ("length", self.length)):
                 if v is None or not (v > 0):
-                    raise PatternError(
-                        f"a bridge hinge needs a positive {attr}, got {v!r}", where=where
-                    )
+                    msg = f"a bridge hinge needs a positive {attr}, got {v!r}"
+                    raise PatternError(msg, where=where)
         elif self.region is not None:
             raise PatternError("a fold hinge has no region (use kind='bridge')", where=where)
-        for attr in ("thickness",):
-            v = getattr(self, attr)
-            if v is not None and not (v > 0):
-                raise PatternError(f"{attr} must be positive, got {v!r}", where=where)
+        if self.thickness is not None and not (self.thickness > 0):
+            raise PatternError(f"thickness must be positive, got {self.thickness!r}", where=where)
 
     @property
     def axis_length(self) -> float:
@@ -225,7 +240,7 @@ class Bond:
     thickness: float | None = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "polygon", ccw_polygon(self.polygon, f"bond {self.id}"))
+        object.__setattr__(self, "polygon", _ccw_polygon(self.polygon, f"bond {self.id}"))
 
 
 @dataclass(frozen=True, eq=False)
@@ -273,26 +288,19 @@ class Pattern:
             object.__setattr__(self, "outline", ccw_polygon(self.outline, "outline"))
         if self.thickness is not None and not (self.thickness > 0):
             raise PatternError(f"sheet thickness must be positive, got {self.thickness!r}")
-        for attr, kind in (
-            ("panels", "panel"),
-            ("hinges", "hinge"),
-            ("cuts", "cut"),
-            ("bonds", "bond"),
-        ):
+        for kind in ("panel", "hinge", "cut", "bond"):
             seen: set[str] = set()
-            for item in getattr(self, attr):
+            for item in getattr(self, kind + "s"):
                 if item.id in seen:
-                    raise PatternError(
-                        f"duplicate {kind} id {item.id!r}", where=f"{kind} {item.id}"
-                    )
+                    msg = f"duplicate {kind} id {item.id!r}"
+                    raise PatternError(msg, where=f"{kind} {item.id}")
                 seen.add(item.id)
         ids = {p.id for p in self.panels}
         for h in self.hinges:
             missing = [pid for pid in h.panels if pid not in ids]
             if missing:
-                raise PatternError(
-                    f"joins unknown panel(s) {', '.join(missing)}", where=f"hinge {h.id}"
-                )
+                msg = f"joins unknown panel(s) {', '.join(missing)}"
+                raise PatternError(msg, where=f"hinge {h.id}")
 
     # -- lookup -------------------------------------------------------------------------------
     def panel(self, panel_id: str) -> Panel:

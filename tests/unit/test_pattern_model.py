@@ -1,12 +1,16 @@
 """The immutable pattern model (kfea.pattern.model)."""
 
 import json
+import warnings
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from kfea.errors import PatternError
 from kfea.pattern import Bond, Cut, Hinge, Panel, Pattern, signed_area
+from kfea.pattern.points import ccw_polygon
 
 SQ = [[0, 0], [1, 0], [1, 1], [0, 1]]
 
@@ -104,3 +108,58 @@ def test_from_dict_rejects_foreign_json():
         Pattern.from_dict({"vertices_coords": []})
     with pytest.raises(PatternError, match="malformed"):
         Pattern.from_dict({"format": "kfea-pattern", "panels": [{"polygon": SQ}]})
+
+
+_COORD = st.one_of(
+    st.floats(-1e3, 1e3, allow_nan=False),
+    st.sampled_from([0.0, 1e-9, -1e-9, 1e-300, 1e300, float("nan"), float("inf")]),
+)
+
+
+@st.composite
+def _polygon_values(draw):
+    """Corner lists as readers pass them: short, closed (exactly or within ``np.allclose``),
+    collinear or clockwise, with the odd bad coordinate, wrong width or non-number."""
+    pts = draw(st.lists(st.tuples(_COORD, _COORD), min_size=0, max_size=6))
+    if pts and draw(st.booleans()):  # a repeated closing point, maybe off by rounding
+        x, y = pts[0]
+        pts.append((x * (1 + draw(st.sampled_from([0.0, 1e-7, 1e-4]))), y))
+    if len(pts) >= 2 and draw(st.booleans()):  # collinear: zero area, the sign is rounding
+        (x0, y0), (x1, y1) = pts[0], pts[1]
+        pts = [(x0 + t * (x1 - x0), y0 + t * (y1 - y0)) for t in (0.0, 1.0, 0.3, 2.5)]
+    bad = draw(st.sampled_from([None, None, None, "width", "text"]))
+    if bad == "width" and pts:
+        pts[0] = (*pts[0], 0.0)
+    if bad == "text" and pts:
+        pts[-1] = ("x", pts[-1][1])
+    return pts
+
+
+@settings(max_examples=400, deadline=None)
+@given(_polygon_values())
+def test_panel_polygon_check_is_ccw_polygon_bit_for_bit(value):
+    """Panel's plain-Python check (kfea.pattern.model._ccw_polygon) against the numpy
+    ccw_polygon it replaces: the same read-only corners to the bit, or the same PatternError."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # overflow in the 1e300 products, as numpy's
+        try:
+            expected = ccw_polygon(value, "panel X")
+        except PatternError as exc:
+            with pytest.raises(PatternError) as got:
+                Panel("X", value)
+            assert str(got.value) == str(exc)
+            return
+        polygon = Panel("X", value).polygon
+    assert polygon.shape == expected.shape and polygon.dtype == expected.dtype
+    assert np.array_equal(polygon, expected) and not polygon.flags.writeable
+
+
+@pytest.mark.parametrize("length", [0.0, 5e-16, 1e-15, 1.0000000000000002e-15, 2e-15, 1e-3])
+def test_zero_length_hinge_axis_is_decided_by_the_norm(length):
+    """A hinge axis is refused exactly when ``|line[1] − line[0]| ≤ 1e-15`` (numpy's norm)."""
+    line = np.array([[0.3, 0.0], [0.3 + length, 0.0]])
+    if float(np.linalg.norm(line[1] - line[0])) <= 1e-15:
+        with pytest.raises(PatternError, match="zero length"):
+            Hinge("H", ("A", "B"), "fold", line)
+    else:
+        assert Hinge("H", ("A", "B"), "fold", line).axis_length > 1e-15
