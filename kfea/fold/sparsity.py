@@ -15,6 +15,64 @@ from collections.abc import Sequence
 import numpy as np
 
 
+class NodeBlocks:
+    """The node-pair blocks of element groups and the whole DOF-level CSR pattern they span.
+
+    Parameters
+    ----------
+    n_nodes
+        Number of nodes (3 DOFs each).
+    elements
+        Groups of elements as (E, n) node indices; every node pair of an element is a block.
+
+    Attributes
+    ----------
+    indptr, indices
+        The CSR pattern of the (3N, 3N) matrix (sorted column indices, int32).
+    block_of
+        Per group, (E, n, n) block index of each element's node pair ``(a, b)``.
+    first, stride
+        Per block ``(P, Q)``: data slot of entry ``(3P, 3Q)`` and the slot step from row
+        ``3P + α`` to ``3P + α + 1`` (``3 nb[P]``); entry ``(3P + α, 3Q + β)`` is at
+        ``first + α stride + β``.
+    """
+
+    def __init__(self, n_nodes: int, elements: Sequence[np.ndarray]) -> None:
+        key_type = np.int32 if n_nodes * n_nodes < 2**31 else np.int64
+        keys = []
+        for nodes in elements:
+            nodes = np.asarray(nodes, dtype=key_type)
+            keys.append((nodes[:, :, None] * key_type(n_nodes) + nodes[:, None, :]).ravel())
+        blocks, inverse = np.unique(np.concatenate(keys), return_inverse=True)
+        block_row = blocks // n_nodes
+        nb = np.bincount(block_row, minlength=n_nodes)
+        bptr = np.concatenate([[0], np.cumsum(nb)])
+        index_type = np.int32 if 9 * len(blocks) < 2**31 else np.int64
+        local = np.arange(len(blocks)) - bptr[block_row]  # a block's place in its node row
+        self.first = (9 * bptr[block_row] + 3 * local).astype(index_type)
+        self.stride = (3 * nb[block_row]).astype(index_type)
+        row_length = np.repeat(3 * nb, 3)
+        self.indptr = np.concatenate([[0], np.cumsum(row_length)])
+        # row 3P + α: the 3-wide column runs of the blocks of node row P (the same for every α)
+        runs = (3 * (blocks % n_nodes)[:, None] + np.arange(3)).astype(np.int32).ravel()
+        skip = np.repeat(3 * bptr[:-1], 3) - self.indptr[:-1]  # run position − entry position
+        self.indices = runs[np.repeat(skip, row_length) + np.arange(self.indptr[-1])]
+        self.block_of = []
+        at = 0
+        for nodes in elements:
+            e, n = np.shape(nodes)
+            self.block_of.append(inverse[at : at + e * n * n].reshape(e, n, n))
+            at += e * n * n
+
+    def slots(self, blk: np.ndarray, mirror: bool = False) -> np.ndarray:
+        """(P, 3, 3, E) data slots of the entries ``(3P + α, 3Q + β)`` of the blocks ``blk``
+        (P, E) at ``[:, α, β]``, or (``mirror``) of the entries ``(3P + β, 3Q + α)``."""
+        a = np.arange(3, dtype=self.first.dtype)
+        row, col = (a[None, :], a[:, None]) if mirror else (a[:, None], a[None, :])
+        first, stride = self.first[blk][:, None, None, :], self.stride[blk][:, None, None, :]
+        return first + row[None, :, :, None] * stride + col[None, :, :, None]
+
+
 def block_pattern(
     n_nodes: int, elements: Sequence[np.ndarray]
 ) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
@@ -35,44 +93,13 @@ def block_pattern(
     slots
         Per group, (E · 9n²,) data positions of the entries of ``matrices.ravel()``.
     """
-    pairs = []
-    for nodes in elements:
-        n = nodes.shape[1]
-        rows = np.repeat(nodes, n, axis=1).ravel()
-        cols = np.tile(nodes, n).ravel()
-        pairs.append(rows.astype(np.int64) * n_nodes + cols)
-    blocks, inverse = np.unique(np.concatenate(pairs), return_inverse=True)
-    block_row = blocks // n_nodes
-    nb = np.bincount(block_row, minlength=n_nodes)
-    bptr = np.concatenate([[0], np.cumsum(nb)])
-    # DOF-level CSR
-    row_len = np.repeat(3 * nb, 3)
-    indptr = np.concatenate([[0], np.cumsum(row_len)])
-    block_col = blocks % n_nodes
-    # columns of row 3P + a: the 3-wide column runs of the blocks of node row P (same for all a)
-    runs = (3 * block_col[:, None] + np.arange(3)).ravel()  # blocks in order, 3 columns each
-    run_start = 3 * bptr[:-1]
-    run_len = 3 * nb
-    starts = np.repeat(run_start, 3)
-    lengths = np.repeat(run_len, 3)
-    offsets = np.arange(int(lengths.sum())) - np.repeat(np.cumsum(lengths) - lengths, lengths)
-    indices = runs[np.repeat(starts, lengths) + offsets]
-    slots = []
-    at = 0
-    for nodes in elements:
-        e, n = nodes.shape
-        blk = inverse[at : at + e * n * n].reshape(e, n, n)
-        at += e * n * n
-        p = block_row[blk]
-        base = 9 * bptr[p] + 3 * (blk - bptr[p])  # (E, n, n)
-        a = np.arange(3)
-        slot = (
-            base[:, :, None, :, None]
-            + (3 * a)[None, None, :, None, None] * nb[p][:, :, None, :, None]
-            + a[None, None, None, None, :]
-        )
-        slots.append(slot.ravel())
-    return indptr, indices.astype(np.int32), slots
+    pattern = NodeBlocks(n_nodes, elements)
+    out = []
+    for blk in pattern.block_of:
+        e, n, _ = blk.shape
+        slot = pattern.slots(blk.reshape(e, n * n).T)  # (n·n, 3, 3, E): (a, b), α, β, e
+        out.append(slot.reshape(n, n, 3, 3, e).transpose(4, 0, 2, 1, 3).astype(np.int64).ravel())
+    return pattern.indptr, pattern.indices, out
 
 
 class BlockScatter:
@@ -101,38 +128,37 @@ class BlockScatter:
     """
 
     def __init__(self, n_nodes: int, groups, free: np.ndarray | None = None) -> None:
-        indptr, indices, slots = block_pattern(n_nodes, [nodes for nodes, _ in groups])
+        pattern = NodeBlocks(n_nodes, [nodes for nodes, _ in groups])
         n_dof = 3 * n_nodes
-        rows = np.repeat(np.arange(n_dof), np.diff(indptr))
-        if free is None:
-            keep = np.ones(len(indices), dtype=bool)
-            index = np.arange(n_dof)
-        else:
-            index = np.full(n_dof, -1)
+        indptr, indices = pattern.indptr, pattern.indices
+        rows = np.repeat(np.arange(n_dof, dtype=np.int32), np.diff(indptr))
+        target = None  # whole-pattern slot -> data position (nnz: dropped); None: the same
+        if free is not None:
+            index = np.full(n_dof, -1, dtype=np.int32)
             index[free] = np.arange(len(free))
             fr, fc = index[rows], index[indices]
             keep = (fr >= 0) & (fc >= 0) & (fr <= fc)
-            rows, indices = fr[keep], fc[keep].astype(np.int32)
+            rows, indices = fr[keep], fc[keep]
             indptr = np.concatenate([[0], np.cumsum(np.bincount(rows, minlength=len(free)))])
+            target = np.full(len(keep), len(indices), dtype=pattern.first.dtype)
+            target[keep] = np.arange(len(indices))
         self.nnz = len(indices)
-        self.shape = (len(index) if free is None else len(free),) * 2
+        self.shape = (n_dof if free is None else len(free),) * 2
         self.indptr, self.indices = indptr.astype(np.int32), indices
         self.diagonal = np.flatnonzero(rows == indices)
-        target = np.full(len(keep) + 1, self.nnz)  # position in the pattern; nnz: dropped
-        target[:-1][keep] = np.arange(self.nnz)
         self._scatter = []  # per group: sparse (nnz, values) matrix summing values into data
-        for (nodes, pairs), slot in zip(groups, slots, strict=True):
-            e, n = nodes.shape
-            full = slot.reshape(e, n, 3, n, 3).transpose(0, 1, 3, 2, 4)  # (E, n, n, 3, 3)
+        for (_, pairs), blk in zip(groups, pattern.block_of, strict=True):
             a, b = np.array(pairs).T
-            direct = target[full[:, a, b]]  # (E, P, 3, 3): entry (3P+α, 3Q+β)
-            mirror = target[np.swapaxes(full[:, b, a], 2, 3)]  # entry (3Q+β, 3P+α)
-            mirror[:, a == b] = self.nnz  # a diagonal block holds both triangles itself
+            direct = pattern.slots(blk[:, a, b].T)  # (P, 3, 3, E): entry (3P+α, 3Q+β)
+            mirror = pattern.slots(blk[:, b, a].T, mirror=True)  # entry (3Q+β, 3P+α)
+            if target is not None:
+                direct, mirror = target[direct], target[mirror]
+            mirror[a == b] = self.nnz  # a diagonal block holds both triangles itself
             if free is None:
-                targets = (direct, mirror)
+                flat = np.stack([direct.ravel(), mirror.ravel()], axis=1).ravel()
             else:  # one triangle: the one of the two entries that is kept
-                targets = (np.where(direct < self.nnz, direct, mirror),)
-            self._scatter.append(_summation(targets, self.nnz))
+                flat = np.where(direct < self.nnz, direct, mirror).ravel()
+            self._scatter.append(_summation(flat, direct.size, self.nnz))
 
     def data(self, blocks) -> np.ndarray:
         """The matrix entries (nnz,) from each group's (P, 3, 3, E) blocks."""
@@ -150,15 +176,16 @@ class BlockScatter:
         return K
 
 
-def _summation(targets, nnz: int):
-    """The sparse (nnz, V) 0/1 matrix adding the values (P, 3, 3, E layout) of element
-    entries to their data positions ``targets`` ((E, P, 3, 3) each; ``nnz``: dropped): a CSR
-    product sums them 1.5-3x faster than ``np.bincount`` (rows are written in order)."""
-    from scipy.sparse import csc_matrix
+def _summation(targets: np.ndarray, n_values: int, nnz: int):
+    """The sparse (nnz, n_values) 0/1 matrix adding each value (P, 3, 3, E layout, raveled) to
+    its data positions: ``targets`` holds 1 or 2 per value, value by value (``nnz``: dropped).
+    A CSR product sums them 1.5-3x faster than ``np.bincount``; its rows list their values in
+    order (a stable sort by position), so each entry is summed in value order."""
+    from scipy.sparse import csr_matrix
 
-    flat = np.stack([t.transpose(1, 2, 3, 0).ravel() for t in targets], axis=1)  # (V, 1 or 2)
-    kept = flat < nnz
-    indptr = np.concatenate([[0], np.cumsum(kept.sum(axis=1))])
-    rows = flat[kept]  # column by column (value by value), row-major over (V, 2)
-    ones = np.ones(len(rows))
-    return csc_matrix((ones, rows, indptr), shape=(nnz, len(flat))).tocsr()
+    per = len(targets) // n_values
+    counts = np.bincount(targets, minlength=nnz + 1)
+    order = np.argsort(targets, kind="stable")[: len(targets) - counts[nnz]]
+    values = (order // per if per > 1 else order).astype(np.int32)
+    indptr = np.concatenate([[0], np.cumsum(counts[:nnz])]).astype(np.int32)
+    return csr_matrix((np.ones(len(values)), values, indptr), shape=(nnz, n_values))
