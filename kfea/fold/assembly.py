@@ -15,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kfea.fold.bars import bar_response, green_strain
+from kfea.fold.bars import bar_terms
 from kfea.fold.blocks import BAR_PAIRS, PAIRS, bar_tangent_blocks, hinge_tangent_blocks
-from kfea.fold.geometry import dihedral_all, dihedral_angle
+from kfea.fold.geometry import dihedral_angle, dihedral_frame, dot_t
 from kfea.fold.hinges import lock_response
 from kfea.fold.model import BEND, FOLD, BarHingeModel
 from kfea.fold.sparsity import BlockScatter
@@ -70,7 +70,10 @@ class FoldSystem:
             self.lock_scale = np.zeros(h)
         self.bar_dofs = _dofs(model.bars)
         self.hinge_dofs = _dofs(model.hinges)
-        self._gather = [_summation_matrix(d, self.n_dof) for d in (self.bar_dofs, self.hinge_dofs)]
+        #: flat indices (2, 3, B) and (4, 3, H) of the element nodes' coordinates in ``x.ravel()``
+        self._bar_index = self.bar_dofs.T.reshape(2, 3, -1).copy()
+        self._hinge_index = self.hinge_dofs.T.reshape(4, 3, -1).copy()
+        self._gather = _force_gather(self.bar_dofs, self.hinge_dofs, self.n_dof)
         self._fold = np.flatnonzero(model.hinge_kind == FOLD)
         self._bend = np.flatnonzero(model.hinge_kind == BEND)
         self._pattern: BlockScatter | None = None
@@ -130,16 +133,21 @@ class FoldSystem:
         pattern
             Its pattern (:meth:`tangent_pattern`); default the whole (3N, 3N) matrix.
         """
-        m = self.model
-        e_bar, f_bar, k_bar = bar_response(
-            x, m.bars, self.rest_length, self.bar_ea, self.stiffness.bar_law, tangent=tangent
+        xf = np.asarray(x, dtype=float).ravel()
+        nb = len(self.rest_length)
+        xb = np.take(xf, self._bar_index)  # (2, 3, B)
+        e_bar, strain, f, k_bar = bar_terms(
+            xb[1] - xb[0], self.rest_length, self.bar_ea, self.stiffness.bar_law, tangent=tangent
         )
-        theta, grad, hess = dihedral_all(x, m.hinges, hessian=tangent)
-        psi, mom, kt = self.hinge_response(theta, theta0)
-        f_hinge = mom[:, None] * grad
-        force = self._gather[0] @ f_bar.ravel()
-        force += self._gather[1] @ f_hinge.ravel()
-        scale = float(np.sqrt(_dot(f_bar, f_bar) + _dot(f_hinge, f_hinge)))
+        d = dihedral_frame(np.take(xf, self._hinge_index))
+        psi, mom, kt = self.hinge_response(d.theta, theta0)
+        values = np.empty(self._gather.shape[1])  # bar forces f (3, B), hinge M ∇θ (4, 3, H)
+        values[: 3 * nb] = f.ravel()
+        f_hinge = values[3 * nb :].reshape(d.grad.shape)
+        np.multiply(mom, d.grad, out=f_hinge)
+        force = self._gather @ values
+        ff = dot_t(f, f)
+        scale = float(np.sqrt(2.0 * ff.sum() + _dot(f_hinge, f_hinge)))
         energy = {
             "stretching_J": float(e_bar.sum()),
             "folding_J": float(psi[self._fold].sum()),
@@ -151,18 +159,10 @@ class FoldSystem:
                 if self._pattern is None:
                     self._pattern = self.tangent_pattern()
                 pattern = self._pattern
-            K = pattern.matrix(
-                pattern.data(
-                    [
-                        bar_tangent_blocks(k_bar.transpose(1, 2, 0)),
-                        hinge_tangent_blocks(grad, hess, mom, kt),
-                    ]
-                )
-            )
-        strain = green_strain(x, m.bars, self.rest_length)
-        f = f_bar[:, 3:]
-        axial = np.sqrt(np.einsum("ij,ij->i", f, f)) * np.sign(strain)
-        return State(energy, force, K, theta, mom, strain, axial, scale)
+            blocks = [bar_tangent_blocks(k_bar), hinge_tangent_blocks(d, mom, kt)]
+            K = pattern.matrix(pattern.data(blocks))
+        axial = np.sqrt(ff) * np.sign(strain)
+        return State(energy, force, K, d.theta, mom, strain, axial, scale)
 
 
 def _dot(a: np.ndarray, b: np.ndarray) -> float:
@@ -170,10 +170,16 @@ def _dot(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.dot(a.ravel(), b.ravel()))
 
 
-def _summation_matrix(dofs: np.ndarray, n_dof: int):
-    """The sparse (n_dof, E·k) 0/1 matrix summing element vectors (E, k) on DOFs ``dofs`` into
-    the global vector (a CSR product: about twice as fast as ``np.bincount``)."""
+def _force_gather(bar_dofs: np.ndarray, hinge_dofs: np.ndarray, n_dof: int):
+    """The sparse (n_dof, 3B + 12H) matrix summing the element forces into the global vector:
+    the bar forces ``f`` (3, B) (``−f`` on the first node, ``+f`` on the second) and the hinge
+    forces (4, 3, H) (a CSR product: about twice as fast as ``np.bincount``)."""
     from scipy.sparse import csc_matrix
 
-    e = dofs.size
-    return csc_matrix((np.ones(e), dofs.ravel(), np.arange(e + 1)), shape=(n_dof, e)).tocsr()
+    nb = len(bar_dofs)
+    bar_rows = bar_dofs.reshape(nb, 2, 3).transpose(2, 0, 1).reshape(-1, 2)  # column (c, b)
+    rows = np.concatenate([bar_rows.ravel(), hinge_dofs.T.ravel()])
+    data = np.concatenate([np.tile([-1.0, 1.0], 3 * nb), np.ones(hinge_dofs.size)])
+    indptr = np.concatenate([np.arange(0, 6 * nb, 2), 6 * nb + np.arange(hinge_dofs.size + 1)])
+    shape = (n_dof, 3 * nb + hinge_dofs.size)
+    return csc_matrix((data, rows, indptr), shape=shape).tocsr()

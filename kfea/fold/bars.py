@@ -12,6 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from kfea.errors import InputError
+from kfea.fold.blocks import outer_sum
+from kfea.fold.geometry import dot_t
 
 
 @dataclass(frozen=True)
@@ -62,6 +64,36 @@ def green_strain(x: np.ndarray, bars: np.ndarray, rest_length: np.ndarray) -> np
     return 0.5 * (np.einsum("ij,ij->i", d, d) / rest_length**2 - 1.0)
 
 
+def bar_terms(
+    d: np.ndarray,
+    rest_length: np.ndarray,
+    area_modulus: np.ndarray,
+    law: BarLaw,
+    *,
+    tangent: bool = True,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
+    """Energy, strain, force and tangent block of bars from their vectors ``d`` (3, B).
+
+    Returns the energy ``A L W`` (B,), the Green strain ``E`` (B,), the internal force
+    ``f = S A/L d`` (3, B) on each bar's second node (its first node takes ``−f``) and, if
+    ``tangent``, the block ``D = E_t A/L³ d dᵀ + N/L I`` (3, 3, B) of the bar's 6 × 6 tangent
+    ``[[D, −D], [−D, D]]`` (reference sheet §5; ``None`` otherwise). (3, B) layout: see
+    :mod:`kfea.fold.blocks`.
+    """
+    L = rest_length
+    e = 0.5 * (dot_t(d, d) / L**2 - 1.0)
+    w, s, et = law.response(e, area_modulus)  # per unit area: here W·A, S·A, Et·A
+    energy = L * w
+    s_l = s / L
+    f = s_l * d
+    if not tangent:
+        return energy, e, f, None
+    dd = outer_sum(((et / L**3) * d,), (d,))  # (3, 3, B): element axis last
+    for a in range(3):
+        dd[a, a] += s_l
+    return energy, e, f, dd
+
+
 def bar_response(
     x: np.ndarray,
     bars: np.ndarray,
@@ -93,16 +125,7 @@ def bar_response(
     tangent
         Skip the tangent when ``False`` (returns ``None`` in its place).
     """
-    d = x[bars[:, 1]] - x[bars[:, 0]]
-    L = rest_length
-    e = 0.5 * (np.einsum("ij,ij->i", d, d) / L**2 - 1.0)
-    w, s, et = law.response(e, area_modulus)  # per unit area: here W·A, S·A, Et·A
-    energy = L * w
-    f = (s / L)[:, None] * d
-    force = np.concatenate([-f, f], axis=1)
-    if not tangent:
-        return energy, force, None
-    dt = d.T
-    dd = (et / L**3) * (dt[:, None, :] * dt[None, :, :])  # (3, 3, B): element axis last
-    dd[[0, 1, 2], [0, 1, 2]] += s / L
-    return energy, force, dd.transpose(2, 0, 1)
+    d = np.ascontiguousarray((x[bars[:, 1]] - x[bars[:, 0]]).T)
+    energy, _, f, dd = bar_terms(d, rest_length, area_modulus, law, tangent=tangent)
+    force = np.concatenate([-f.T, f.T], axis=1)
+    return energy, force, None if dd is None else dd.transpose(2, 0, 1)

@@ -6,11 +6,18 @@ The blocks are stored ``(pair, 3, 3, element)``: every arithmetic operation then
 long contiguous element axis instead of numpy's slow inner loops over axes of length 3 (the
 Hessian of 29,800 hinges: 0.10 s in (H, 3, 3) layout, 0.02 s in this one).
 :class:`~kfea.fold.sparsity.BlockScatter` assembles them.
+
+Every block of a hinge tangent is a short sum of outer products ``u ⊗ v`` of (3, H) vectors;
+each is formed in one ``einsum`` over the sum (:func:`outer_sum`), with the moment and the
+tangent ``k_t`` folded into the vectors' (H,) coefficients rather than multiplied into the
+(10, 3, 3, H) blocks.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from kfea.fold.geometry import Dihedral, cross_t
 
 #: node pairs ``(a, b)``, ``a ≤ b``, of the blocks of a hinge's symmetric 12 × 12 matrix in the
 #: node order ``j, k, i, l`` (0–3): the 4 diagonal blocks, then the 6 off-diagonal ones
@@ -19,73 +26,93 @@ PAIRS = ((0, 0), (1, 1), (2, 2), (3, 3), (0, 1), (0, 2), (0, 3), (1, 2), (1, 3),
 BAR_PAIRS = ((0, 0), (1, 1), (0, 1))
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return np.stack(
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-    )
+def outer_sum(us, vs, out: np.ndarray | None = None) -> np.ndarray:
+    """``Σ_t u_t ⊗ v_t`` (3, 3, H) of (3, H) vectors ``u_t, v_t``."""
+    return np.einsum("tah,tbh->abh", np.stack(us), np.stack(vs), out=out, optimize=False)
 
 
-def _outer(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return a[:, None, :] * b[None, :, :]
-
-
-def _sym(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    ab = _outer(a, b)
-    return ab + ab.transpose(1, 0, 2)
-
-
-def _t(block: np.ndarray) -> np.ndarray:
-    return block.transpose(1, 0, 2)
-
-
-def dihedral_hessian_blocks(r_kj, r_ij, r_kl, m, n, parts) -> np.ndarray:
-    """Blocks (10, 3, 3, H) of the dihedral angle's Hessian ``∇²θ`` for :data:`PAIRS`.
-
-    ``H_ii, H_ik, H_ll, H_lk`` and ``H_jk`` follow the reference sheet §4 (Liu & Paulino 2017);
-    the rest follow from translation invariance (every block row sums to zero,
-    ``Σ_b H_ab = 0``), which the sheet's ``H_ij, H_lj, H_jj, H_kk`` satisfy identically.
-    Inputs are the (H, 3) hinge vectors and the scalars of the gradient
-    (``kfea.fold.geometry``).
-    """
-    lkj, lkj2, m2, n2, A, B, g_i, g_l = parts
-    vectors = (r_kj, r_ij, r_kl, m, n, g_i, g_l)
-    r_kj, r_ij, r_kl, m, n, g_i, g_l = (np.ascontiguousarray(v.T) for v in vectors)
-    cm = lkj / m2**2
-    cn = lkj / n2**2
-    H_ii = -cm * _sym(m, _cross(r_kj, m))
-    H_ik = _outer(m, r_kj) / (m2 * lkj) + cm * _sym(m, _cross(r_ij, m))
-    H_ll = cn * _sym(n, _cross(r_kj, n))
-    H_lk = _outer(n, r_kj) / (-n2 * lkj) + cn * _sym(n, _cross(r_kl - r_kj, n))
-    T1jk = (-2 * A * r_kj + r_ij) / lkj2
-    T2jk = ((1 - 2 * B) * r_kj + r_kl) / lkj2
-    H_jk = _outer(g_i, T1jk) + (A - 1) * H_ik - _outer(g_l, T2jk) - B * H_lk
-    out = np.empty((10, 3, 3, len(lkj)))
-    out[2] = H_ii
-    out[3] = H_ll
-    out[4] = H_jk
-    out[5] = -_t(H_ii + H_ik)  # H_ji = H_ijᵀ with H_ij = −H_ii − H_ik (H_il = 0)
-    out[6] = -_t(H_ll + H_lk)  # H_jl = H_ljᵀ with H_lj = −H_ll − H_lk
-    out[7] = _t(H_ik)  # H_ki
-    out[8] = _t(H_lk)  # H_kl
-    out[9] = 0.0  # H_il
-    H_jj = -(H_jk + out[5] + out[6])  # row j: H_jj + H_jk + H_ji + H_jl = 0
-    H_kk = -(_t(H_jk) + out[7] + out[8])  # row k: H_kj + H_kk + H_ki + H_kl = 0
-    out[0] = 0.5 * (H_jj + _t(H_jj))
-    out[1] = 0.5 * (H_kk + _t(H_kk))
-    return out
+def _mirror_upper(block: np.ndarray) -> None:
+    """Copy the upper triangle of a (3, 3, H) block onto its lower one (exact symmetry)."""
+    for a, b in ((0, 1), (0, 2), (1, 2)):
+        block[b, a] = block[a, b]
 
 
 def hinge_tangent_blocks(
-    grad: np.ndarray, hessian: np.ndarray, moment: np.ndarray, kt: np.ndarray
+    d: Dihedral, moment: np.ndarray, kt: np.ndarray, out: np.ndarray | None = None
 ) -> np.ndarray:
-    """Blocks (10, 3, 3, H) of the hinge tangents ``M ∇²θ + k_t ∇θ ∇θᵀ`` (reference sheet §4),
-    written over ``hessian`` (the blocks of ``∇²θ``); ``grad`` is (H, 12)."""
-    g = np.ascontiguousarray(grad.T).reshape(4, 3, -1)
-    kg = kt * g
-    hessian *= moment
-    for p, (a, b) in enumerate(PAIRS):
-        hessian[p] += _outer(kg[a], g[b])
-    return hessian
+    """Blocks (10, 3, 3, H) of the hinge tangents ``K = M ∇²θ + k_t ∇θ ∇θᵀ`` for :data:`PAIRS`.
+
+    ``∇²θ``'s blocks ``H_ii, H_ik, H_ll, H_lk`` and ``H_jk`` follow the reference sheet §4
+    (Liu & Paulino 2017); with ``g_i = (ℓ/m²) m``, ``g_l = −(ℓ/n²) n`` (``ℓ = |r_kj|``)
+    each block of ``K`` is a sum of outer products with ``m`` or ``n``:
+    ``K_ii = m ⊗ u + u ⊗ m``, ``u = −M ℓ/m⁴ (r_kj × m) + ½ k_t ℓ²/m⁴ m``;
+    ``K_ik = m ⊗ a_ik + Q ⊗ m``, ``Q = M ℓ/m⁴ (r_ij × m)``,
+    ``a_ik = M/(m² ℓ) r_kj + Q + k_t (ℓ/m²) g_k``; likewise ``K_ll``, ``K_lk`` with ``n``;
+    ``K_il = k_t g_i ⊗ g_l``; ``K_jk = (A − 1) K_ik − B K_lk + M (g_i ⊗ T₁ − g_l ⊗ T₂)``.
+    The rest follow from translation invariance (every block row sums to zero,
+    ``Σ_b K_ab = 0``, as ``Σ_b g_b = 0``); the diagonal blocks ``K_jj``, ``K_kk`` so found are
+    made exactly symmetric.
+
+    Parameters
+    ----------
+    d
+        The hinges' angle, gradient and vectors (:func:`kfea.fold.geometry.dihedral_frame`).
+    moment, kt
+        (H,) moments ``M = dΨ/dθ`` and tangents ``k_t = dM/dθ``; ``M = 1, k_t = 0`` give the
+        blocks of ``∇²θ``.
+    out
+        Optional (10, 3, 3, H) array to write into.
+    """
+    M = moment
+    lkj, lkj2, m2, n2, A, B = d.lkj, d.lkj2, d.m2, d.n2, d.A, d.B
+    r_kj, r_ij, r_kl, m, n = d.r_kj, d.r_ij, d.r_kl, d.m, d.n
+    g_k = d.grad[1]
+    gi = lkj / m2
+    gl = -lkj / n2
+    cm = M * gi / m2
+    cn = -M * gl / n2
+    if out is None:
+        out = np.empty((10, 3, 3, len(lkj)))
+    u_ii = (0.5 * kt * gi * gi) * m - cm * cross_t(r_kj, m)
+    u_ll = (0.5 * kt * gl * gl) * n + cn * cross_t(r_kj, n)
+    Q = cm * cross_t(r_ij, m)
+    W = cn * cross_t(r_kl - r_kj, n)
+    a_ik = (M / (m2 * lkj)) * r_kj + Q + (kt * gi) * g_k
+    a_lk = W - (M / (n2 * lkj)) * r_kj + (kt * gl) * g_k
+    T1 = (r_ij - (2 * A) * r_kj) * ((M * gi) / lkj2)  # M g_i ⊗ T₁ = m ⊗ this
+    T2 = ((1 - 2 * B) * r_kj + r_kl) * ((M * gl) / lkj2)  # −M g_l ⊗ T₂ = n ⊗ (−this)
+    outer_sum((m, u_ii), (u_ii, m), out=out[2])  # K_ii
+    outer_sum((n, u_ll), (u_ll, n), out=out[3])  # K_ll
+    outer_sum((a_ik, m), (m, Q), out=out[7])  # K_ki = K_ikᵀ
+    outer_sum((a_lk, n), (n, W), out=out[8])  # K_kl = K_lkᵀ
+    outer_sum((m,), ((kt * gi * gl) * n,), out=out[9])  # K_il = k_t g_i ⊗ g_l
+    outer_sum(  # K_jk
+        (m, (A - 1) * Q, n, -B * W),
+        (T1 + (A - 1) * a_ik, m, -(T2 + B * a_lk), n),
+        out=out[4],
+    )
+    K_ii, K_ll, K_jk, K_ji, K_jl, K_ki, K_kl, K_il = (out[p] for p in (2, 3, 4, 5, 6, 7, 8, 9))
+    _neg_sum(K_ji, K_ii, K_ki, K_il.transpose(1, 0, 2))  # K_ji = K_ijᵀ, K_ij = −Σ others of row i
+    _neg_sum(K_jl, K_ll, K_kl, K_il)  # K_jl = K_ljᵀ, K_lj = −(K_ll + K_lk + K_li)
+    _neg_sum(out[0], K_jk, K_ji, K_jl)  # K_jj: row j sums to zero
+    _neg_sum(out[1], K_jk.transpose(1, 0, 2), K_ki, K_kl)  # K_kk: row k sums to zero
+    _mirror_upper(out[0])
+    _mirror_upper(out[1])
+    return out
+
+
+def _neg_sum(out: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> None:
+    """``out = −(a + b + c)``."""
+    np.add(a, b, out=out)
+    out += c
+    np.negative(out, out=out)
+
+
+def dihedral_hessian_blocks(d: Dihedral) -> np.ndarray:
+    """Blocks (10, 3, 3, H) of the dihedral angle's Hessian ``∇²θ`` for :data:`PAIRS`
+    (:func:`hinge_tangent_blocks` with ``M = 1``, ``k_t = 0``)."""
+    h = len(d.lkj)
+    return hinge_tangent_blocks(d, np.ones(h), np.zeros(h))
 
 
 def bar_tangent_blocks(d: np.ndarray) -> np.ndarray:
