@@ -2,15 +2,20 @@
 
 Total potential (reference sheet §5): ``Π = Σ_b A_b L_b W_b + Σ_h Ψ_h(θ_h) − f·u``. The internal
 force is ``T = ∂Π/∂x`` (bars: ``N (Bᵀ + D_u/L)``; hinges: ``M ∇θ``) and the tangent
-``K = K_bars + Σ_h (k_t ∇θ∇θᵀ + M ∇²θ)``. The sparse pattern is fixed when the system is built,
-so each assembly is one ``bincount`` per element group into the CSR data (element matrices as
-node-pair blocks, :class:`~kfea.fold.sparsity.BlockScatter`) — no Python loop over bars or
-hinges. The Newton solver assembles only the upper triangle of the free-DOF tangent.
+``K = K_bars + Σ_h (k_t ∇θ∇θᵀ + M ∇²θ)``. The element nodes' coordinates are gathered straight
+into the (3, E) layout of :mod:`kfea.fold.blocks`; the force is one sparse product summing the
+bar and hinge forces. The sparse pattern is fixed when the system is built, so each tangent is
+a sparse sum per element group into the CSR data (element matrices as node-pair blocks,
+:class:`~kfea.fold.sparsity.BlockScatter`; a bar's three blocks ``D, D, −D`` as one signed
+``D``) — no Python loop over bars or hinges. The Newton solver assembles only the upper
+triangle of the free-DOF tangent.
 """
 
 from __future__ import annotations
 
 import logging
+import threading
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,6 +82,10 @@ class FoldSystem:
         self._fold = np.flatnonzero(model.hinge_kind == FOLD)
         self._bend = np.flatnonzero(model.hinge_kind == BEND)
         self._pattern: BlockScatter | None = None
+        #: per pattern: its scatter matrices for :meth:`_tangent` (False: use its own product)
+        self._scatters: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+        self._blocks: np.ndarray | None = None  # work array of the hinge tangent blocks
+        self._lock = threading.Lock()
         self.theta_flat = dihedral_angle(model.nodes, model.hinges)
         #: force scale of the fold hinges (N): their moments at 1 rad over their axis lengths
         fold = model.hinge_kind == FOLD
@@ -111,6 +120,27 @@ class FoldSystem:
             mom[idx] += mm
             kt[idx] += kk
         return psi, mom, kt
+
+    def _tangent(self, pattern: BlockScatter | None, k_bar, d, mom, kt):
+        """The tangent (CSR on ``pattern``) from the bar blocks ``D`` and the hinge frame."""
+        if pattern is None:
+            if self._pattern is None:
+                self._pattern = self.tangent_pattern()
+            pattern = self._pattern
+        scatter = self._scatters.get(pattern)
+        if scatter is None:
+            scatter = self._scatters[pattern] = _fused_scatter(pattern, len(self.rest_length))
+        if scatter is False:  # a pattern without per-group scatter matrices: its own product
+            blocks = [bar_tangent_blocks(k_bar), hinge_tangent_blocks(d, mom, kt)]
+            return pattern.matrix(pattern.data(blocks))
+        bars, hinges = scatter
+        with self._lock:
+            if self._blocks is None:
+                self._blocks = np.empty((10, 3, 3, len(mom)))
+            blocks = hinge_tangent_blocks(d, mom, kt, out=self._blocks)
+            data = hinges @ blocks.reshape(-1)
+        data += bars @ k_bar.reshape(-1)
+        return pattern.matrix(data)
 
     def evaluate(
         self,
@@ -155,12 +185,7 @@ class FoldSystem:
         }
         K = None
         if tangent:
-            if pattern is None:
-                if self._pattern is None:
-                    self._pattern = self.tangent_pattern()
-                pattern = self._pattern
-            blocks = [bar_tangent_blocks(k_bar), hinge_tangent_blocks(d, mom, kt)]
-            K = pattern.matrix(pattern.data(blocks))
+            K = self._tangent(pattern, k_bar, d, mom, kt)
         axial = np.sqrt(ff) * np.sign(strain)
         return State(energy, force, K, d.theta, mom, strain, axial, scale)
 
@@ -168,6 +193,30 @@ class FoldSystem:
 def _dot(a: np.ndarray, b: np.ndarray) -> float:
     """``Σ a b`` over all entries."""
     return float(np.dot(a.ravel(), b.ravel()))
+
+
+def _fused_scatter(pattern: BlockScatter, n_bars: int):
+    """The pattern's bar and hinge scatter matrices, the bar one taking the blocks ``D``
+    (3, 3, B) once — its blocks ``pp, qq, pq = D, D, −D`` folded into the signs of one
+    (nnz, 9B) matrix of the same rows; ``False`` if the pattern does not hold the two
+    per-group sparse matrices (its :meth:`~BlockScatter.data` is then used)."""
+    from scipy import sparse
+
+    groups = getattr(pattern, "_scatter", None)
+    if not (
+        isinstance(groups, list)
+        and len(groups) == 2
+        and all(sparse.isspmatrix_csr(g) or isinstance(g, sparse.csr_array) for g in groups)
+        and groups[0].shape[1] == 27 * n_bars
+    ):
+        return False
+    bars, hinges = groups
+    sign = np.where(bars.indices >= 18 * n_bars, -1.0, 1.0)  # block pq: −D
+    folded = sparse.csr_matrix(
+        (sign * bars.data, bars.indices % (9 * n_bars), bars.indptr),
+        shape=(bars.shape[0], 9 * n_bars),
+    )  # a row is one matrix entry, which a bar reaches through one of its blocks at most
+    return folded, hinges
 
 
 def _force_gather(bar_dofs: np.ndarray, hinge_dofs: np.ndarray, n_dof: int):

@@ -71,14 +71,15 @@ def bar_terms(
     law: BarLaw,
     *,
     tangent: bool = True,
+    out: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
     """Energy, strain, force and tangent block of bars from their vectors ``d`` (3, B).
 
     Returns the energy ``A L W`` (B,), the Green strain ``E`` (B,), the internal force
     ``f = S A/L d`` (3, B) on each bar's second node (its first node takes ``−f``) and, if
     ``tangent``, the block ``D = E_t A/L³ d dᵀ + N/L I`` (3, 3, B) of the bar's 6 × 6 tangent
-    ``[[D, −D], [−D, D]]`` (reference sheet §5; ``None`` otherwise). (3, B) layout: see
-    :mod:`kfea.fold.blocks`.
+    ``[[D, −D], [−D, D]]`` (reference sheet §5; ``None`` otherwise), written into ``out`` if
+    given. (3, B) layout: see :mod:`kfea.fold.blocks`.
     """
     L = rest_length
     e = 0.5 * (dot_t(d, d) / L**2 - 1.0)
@@ -88,7 +89,7 @@ def bar_terms(
     f = s_l * d
     if not tangent:
         return energy, e, f, None
-    dd = outer_sum(((et / L**3) * d,), (d,))  # (3, 3, B): element axis last
+    dd = outer_sum(((et / L**3) * d,), (d,), out=out)  # (3, 3, B): element axis last
     for a in range(3):
         dd[a, a] += s_l
     return energy, e, f, dd

@@ -24,6 +24,10 @@ from kfea.fold.geometry import Dihedral, cross_t
 PAIRS = ((0, 0), (1, 1), (2, 2), (3, 3), (0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
 #: the blocks ``pp, qq, pq`` of a bar ``(p, q)``
 BAR_PAIRS = ((0, 0), (1, 1), (0, 1))
+#: hinges per pass of :func:`hinge_tangent_blocks`: its (3, chunk) temporaries stay in cache
+#: and come from the allocator's free lists (29,800 hinges: 15.5 ms in one pass with 1,900
+#: fresh pages, 8.0 ms in passes of 8,192 with none; 2,048: 12.7 ms)
+CHUNK = 8192
 
 
 def outer_sum(us, vs, out: np.ndarray | None = None) -> np.ndarray:
@@ -62,7 +66,21 @@ def hinge_tangent_blocks(
         blocks of ``∇²θ``.
     out
         Optional (10, 3, 3, H) array to write into.
+
+    The hinges are taken :data:`CHUNK` at a time.
     """
+    h = len(d.lkj)
+    if out is None:
+        out = np.empty((10, 3, 3, h))
+    for start in range(0, h, CHUNK):
+        part = slice(start, start + CHUNK)
+        chunk = Dihedral(*(v[..., part] for v in d))
+        _tangent_blocks(chunk, moment[part], kt[part], out[..., part])
+    return out
+
+
+def _tangent_blocks(d: Dihedral, moment: np.ndarray, kt: np.ndarray, out: np.ndarray) -> None:
+    """:func:`hinge_tangent_blocks` of one chunk of hinges."""
     M = moment
     lkj, lkj2, m2, n2, A, B = d.lkj, d.lkj2, d.m2, d.n2, d.A, d.B
     r_kj, r_ij, r_kl, m, n = d.r_kj, d.r_ij, d.r_kl, d.m, d.n
@@ -71,8 +89,6 @@ def hinge_tangent_blocks(
     gl = -lkj / n2
     cm = M * gi / m2
     cn = -M * gl / n2
-    if out is None:
-        out = np.empty((10, 3, 3, len(lkj)))
     u_ii = (0.5 * kt * gi * gi) * m - cm * cross_t(r_kj, m)
     u_ll = (0.5 * kt * gl * gl) * n + cn * cross_t(r_kj, n)
     Q = cm * cross_t(r_ij, m)
@@ -98,7 +114,6 @@ def hinge_tangent_blocks(
     _neg_sum(out[1], K_jk.transpose(1, 0, 2), K_ki, K_kl)  # K_kk: row k sums to zero
     _mirror_upper(out[0])
     _mirror_upper(out[1])
-    return out
 
 
 def _neg_sum(out: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> None:

@@ -212,3 +212,25 @@ def test_force_is_the_derivative_of_the_energy(folded):
             e.append(sum(system.evaluate(y.reshape(-1, 3), theta0, tangent=False).energy.values()))
         fd[a] = (e[0] - e[1]) / (2 * eps)
     assert np.abs(fd - force).max() <= 1e-6 * np.abs(force).max()
+
+
+class _PublicOnly:
+    """A tangent pattern seen through its public methods only (no scatter matrices)."""
+
+    def __init__(self, pattern):
+        self.data, self.matrix = pattern.data, pattern.matrix
+
+
+def test_tangent_through_the_patterns_own_product_is_the_same(folded):
+    """The evaluation folds the bar blocks ``D, D, −D`` into one set of signed scatter entries;
+    a pattern without per-group scatter matrices goes through its ``data``: same matrix."""
+    system, x, theta0 = folded
+    free = np.setdiff1d(np.arange(system.n_dof), support_dofs(system.model))
+    pattern = system.tangent_pattern(free)
+    fused = system.evaluate(x, theta0, pattern=pattern).stiffness
+    own = system.evaluate(x, theta0, pattern=_PublicOnly(pattern)).stiffness
+    assert np.abs(fused.toarray() - own.toarray()).max() <= 1e-14 * np.abs(own.data).max()
+    again = system.evaluate(1.001 * x, theta0, pattern=pattern).stiffness  # work arrays reused
+    fresh = system.evaluate(1.001 * x, theta0, pattern=_PublicOnly(pattern)).stiffness
+    assert np.abs(again.toarray() - fresh.toarray()).max() <= 1e-14 * np.abs(fresh.data).max()
+    assert np.abs(fused.toarray() - again.toarray()).max() > 1e-4 * np.abs(fresh.data).max()
