@@ -4,12 +4,14 @@ Candidate pairs come from a k-d tree on triangle centroids (radius: twice the la
 centroid-to-corner distance) filtered by axis-aligned bounding boxes; pairs sharing a node are
 adjacent and skipped. The exact test is vectorised: two triangles intersect when an edge of one
 crosses the interior of the other (signed volumes; touching within ``tol`` does not count, nor
-do coplanar overlaps, which a flat-folded state produces by contact, not penetration).
+do coplanar overlaps, which a flat-folded state produces by contact, not penetration). Crossing
+pairs are returned sorted.
 
 Along a fold path :class:`IntersectionCheck` keeps the candidate pairs (a Verlet list: the k-d
-tree pairs within the reach plus a margin, adjacent pairs dropped) until some node has moved
-more than the margin allows, so most steps skip the tree and the adjacency filter (100 × 100
-Miura sheet: 118,504 candidate pairs; 40 ms per check with the tree, about half without).
+tree pairs within the reach plus a margin, adjacent pairs dropped) while the nodes have moved
+little relative to the best-fitting affine motion of the whole sheet (:class:`AffineDrift`), so
+most steps skip the tree and the adjacency filter (100 × 100 Miura sheet folded to 0.7 rad in
+50 steps: 2 builds, 4.5 ms a check on average, was 50 builds and 29 ms).
 """
 
 from __future__ import annotations
@@ -38,7 +40,8 @@ def _edges_cross(tri: np.ndarray, seg_p: np.ndarray, seg_q: np.ndarray, tol: flo
 
 
 def intersecting_pairs(x: np.ndarray, triangles: np.ndarray, *, tol: float = 1e-9) -> np.ndarray:
-    """(P, 2) indices of non-adjacent triangle pairs that cross each other at coordinates ``x``.
+    """(P, 2) indices of non-adjacent triangle pairs that cross each other at coordinates ``x``,
+    sorted.
 
     Parameters
     ----------
@@ -49,14 +52,13 @@ def intersecting_pairs(x: np.ndarray, triangles: np.ndarray, *, tol: float = 1e-
     tol
         Relative tolerance (fraction of the triangle size) below which a touch is not a crossing.
     """
-    pts = x[triangles]
-    centre = pts.mean(axis=1)
-    reach = np.linalg.norm(pts - centre[:, None, :], axis=2).max()
-    return _crossing(pts, _candidates(centre, triangles, 2.0 * reach * (1 + 1e-9)), tol)
+    corners = Corners(x, triangles)
+    radius = 2.0 * corners.reach * (1 + 1e-9)
+    return corners.crossing(_candidates(corners.centre.T, triangles, radius), tol)
 
 
 def _candidates(centre: np.ndarray, triangles: np.ndarray, radius: float) -> np.ndarray:
-    """Non-adjacent triangle pairs whose centroids are within ``radius``."""
+    """Non-adjacent triangle pairs whose centroids (T, 3) are within ``radius``."""
     from scipy.spatial import cKDTree
 
     pairs = cKDTree(centre).query_pairs(radius, output_type="ndarray").reshape(-1, 2)
@@ -65,32 +67,84 @@ def _candidates(centre: np.ndarray, triangles: np.ndarray, radius: float) -> np.
     return pairs[~shares]
 
 
-def _crossing(pts: np.ndarray, pairs: np.ndarray, tol: float) -> np.ndarray:
-    """The candidate ``pairs`` whose triangles (corner coordinates ``pts``) cross."""
-    if len(pairs) == 0:
-        return pairs.reshape(0, 2)
-    lo, hi = pts.min(axis=1), pts.max(axis=1)
-    a, b = pairs[:, 0], pairs[:, 1]
-    pairs = pairs[np.all((lo[a] <= hi[b]) & (lo[b] <= hi[a]), axis=1)]
-    if len(pairs) == 0:
-        return pairs.reshape(0, 2)
-    ta, tb = pts[pairs[:, 0]], pts[pairs[:, 1]]
-    hit = np.zeros(len(pairs), dtype=bool)
-    for e0, e1 in ((0, 1), (1, 2), (2, 0)):
-        hit |= _edges_cross(tb, ta[:, e0], ta[:, e1], tol)
-        hit |= _edges_cross(ta, tb[:, e0], tb[:, e1], tol)
-    return pairs[hit]
+class Corners:
+    """The triangles' corners at coordinates ``x`` (N, 3), coordinate-major for speed.
+
+    Attributes
+    ----------
+    points
+        (3, 3, T) coordinate ``c`` of corner ``k`` of triangle ``t`` at ``[c, k, t]``.
+    centre, lo, hi
+        (3, T) centroids and bounding boxes.
+    reach
+        The largest centroid-to-corner distance ``R``.
+    """
+
+    def __init__(self, x: np.ndarray, triangles: np.ndarray) -> None:
+        self.points = np.ascontiguousarray(x.T)[:, triangles.T]
+        p0, p1, p2 = self.points[:, 0], self.points[:, 1], self.points[:, 2]
+        self.centre = (p0 + p1 + p2) / 3
+        self.lo = np.minimum(np.minimum(p0, p1), p2)
+        self.hi = np.maximum(np.maximum(p0, p1), p2)
+        far = 0.0
+        for p in (p0, p1, p2):
+            d = p - self.centre
+            far = max(far, float(np.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])))
+        self.reach = float(np.sqrt(far))
+
+    def crossing(self, pairs: np.ndarray, tol: float) -> np.ndarray:
+        """The candidate ``pairs`` (P, 2) whose triangles cross, sorted."""
+        a, b = pairs[:, 0], pairs[:, 1]
+        overlap = np.all(
+            (self.lo[:, a] <= self.hi[:, b]) & (self.lo[:, b] <= self.hi[:, a]), axis=0
+        )
+        pairs = pairs[overlap]
+        ta = self.points[:, :, pairs[:, 0]].transpose(2, 1, 0)  # (P, corner, coordinate)
+        tb = self.points[:, :, pairs[:, 1]].transpose(2, 1, 0)
+        hit = np.zeros(len(pairs), dtype=bool)
+        for e0, e1 in ((0, 1), (1, 2), (2, 0)):
+            hit |= _edges_cross(tb, ta[:, e0], ta[:, e1], tol)
+            hit |= _edges_cross(ta, tb[:, e0], tb[:, e1], tol)
+        hits = pairs[hit].reshape(-1, 2)
+        return hits[np.lexsort((hits[:, 1], hits[:, 0]))]
+
+
+class AffineDrift:
+    """How far coordinates have drifted from a reference ``x0`` beyond an affine motion.
+
+    For the least-squares affine map ``x ≈ A x0 + t`` (ridge-regularised towards ``A = I``, so
+    a flat ``x0`` gives a well-posed fit), :meth:`__call__` returns the smallest singular value
+    ``σ`` of ``A`` and the largest node residual ``ρ = max |x − A x0 − t|``. Any two points
+    built from the nodes as means (triangle centroids) that were ``d₀`` apart are then at least
+    ``σ d₀ − 2ρ`` apart: the bound holds for whatever ``A`` the fit gives.
+    """
+
+    def __init__(self, x0: np.ndarray) -> None:
+        self.x0 = x0 - x0.mean(axis=0)
+        gram = self.x0.T @ self.x0
+        self.ridge = 1e-9 * max(float(np.trace(gram)), 1e-300)
+        self._inverse = np.linalg.inv(gram + self.ridge * np.eye(3))
+
+    def __call__(self, x: np.ndarray) -> tuple[float, float]:
+        """``(σ, ρ)`` of ``x`` (N, 3)."""
+        y = x - x.mean(axis=0)
+        at = self._inverse @ (self.x0.T @ y + self.ridge * np.eye(3))  # Aᵀ
+        r = y - self.x0 @ at
+        sigma = float(np.linalg.svd(at, compute_uv=False).min())
+        return sigma, float(np.sqrt(np.max(np.einsum("ij,ij->i", r, r))))
 
 
 class IntersectionCheck:
     """:func:`intersecting_pairs` along a path, with the candidate pairs kept between calls.
 
-    The candidates are the non-adjacent pairs with centroids within ``2 R + margin`` (``R``:
-    the largest centroid-to-corner distance then). They stay valid while every node's
-    displacement since differs from one common translation ``t`` by less than
-    ``(margin − 2 (R_now − R)) / 2``: two centroids then approached each other by less than
-    ``margin − 2 (R_now − R)``, so a pair left out is still farther apart than ``2 R_now``, the
-    broad-phase radius of :func:`intersecting_pairs`.
+    The candidates are the non-adjacent pairs with centroids within ``d₀ = 2 R₀ + margin`` at
+    the coordinates ``x₀`` of the last build (``R``: the largest centroid-to-corner distance).
+    Two triangles can only cross when their centroids are within ``2 R``, so the list stays
+    complete while every pair left out is still farther apart than that: by
+    :class:`AffineDrift` while ``σ d₀ − 2ρ > 2 R`` (the sheet moved, turned, stretched or
+    shrank as a whole, plus residual node moves ``ρ`` relative to that). A folding sheet's far
+    parts move much more than its near parts do relative to each other (100 × 100 Miura sheet
+    folded to 0.7 rad in 50 steps: 2 builds instead of 50 with a common-translation test).
 
     Parameters
     ----------
@@ -105,23 +159,20 @@ class IntersectionCheck:
         self.margin = margin
         self.tol = tol
         self.rebuilds = 0
-        self._built: tuple[np.ndarray, float, float, np.ndarray] | None = None
+        self._built: tuple[AffineDrift, float, np.ndarray] | None = None
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
-        """(P, 2) crossing triangle pairs at coordinates ``x``."""
-        pts = x[self.triangles]
-        centre = pts.mean(axis=1)
-        reach = np.linalg.norm(pts - centre[:, None, :], axis=2).max()
+        """(P, 2) crossing triangle pairs at coordinates ``x``, sorted."""
+        corners = Corners(x, self.triangles)
+        reach = corners.reach
         if self._built is not None:
-            x0, r0, extra, _ = self._built
-            du = x - x0
-            du -= 0.5 * (du.min(axis=0) + du.max(axis=0))  # relative to a common translation
-            moved = np.sqrt(np.max(np.einsum("ij,ij->i", du, du)))
-            if not 2 * moved <= extra - 2 * max(reach - r0, 0.0):
+            drift, radius, _ = self._built
+            sigma, rho = drift(x)
+            if not sigma * radius - 2 * rho > 2 * reach * (1 + 1e-9):
                 self._built = None
         if self._built is None:
-            extra = self.margin * reach
-            radius = (2.0 * reach + extra) * (1 + 1e-9)
-            self._built = (x.copy(), reach, extra, _candidates(centre, self.triangles, radius))
+            radius = (2.0 + self.margin) * reach * (1 + 1e-9)
+            candidates = _candidates(corners.centre.T, self.triangles, radius)
+            self._built = (AffineDrift(x), radius, candidates)
             self.rebuilds += 1
-        return _crossing(pts, self._built[3], self.tol)
+        return corners.crossing(self._built[2], self.tol)
