@@ -210,8 +210,10 @@ def from_pattern(
 
     # bars: the edges of the triangles
     te = np.sort(triangles[:, [[0, 1], [1, 2], [2, 0]]].reshape(-1, 2), axis=1)
-    bars, inverse, counts = np.unique(te, axis=0, return_inverse=True, return_counts=True)
-    inverse = inverse.reshape(-1)
+    ends, inverse, counts = np.unique(
+        te[:, 0] * n_nodes + te[:, 1], return_inverse=True, return_counts=True
+    )
+    bars = np.column_stack([ends // n_nodes, ends % n_nodes])  # sorted (a, b), a < b
     if np.any(counts > 2):
         b = int(np.flatnonzero(counts > 2)[0])
         tid = np.repeat(np.arange(len(triangles)), 3)
@@ -229,7 +231,7 @@ def from_pattern(
     # panel-bending hinges on the added diagonals, then the fold hinges
     da, db = diagonals[:, 0].astype(np.int64), diagonals[:, 1].astype(np.int64)
     bend = edges.hinges(*edges.orient(da, db))
-    lines = np.array([np.asarray(h.line, dtype=float)[[0, -1]] for h in folds]).reshape(-1, 2, 2)
+    lines = np.array([h.line for h in folds], dtype=float).reshape(-1, 2, 2)  # (2, 2) each
     fa = np.array([panel_index[h.panels[0]] for h in folds])
     fb = np.array([panel_index[h.panels[1]] for h in folds])
     j, k, fold_of = fold_edges(xy, node_of, start, fa, fb, lines, tol)
