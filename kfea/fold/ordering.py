@@ -47,10 +47,13 @@ def nested_dissection(xy: np.ndarray, edges: np.ndarray, *, leaf: int = 16) -> n
         side[:] = False
         side[nodes[~left]] = True
         lnodes = nodes[left]
-        sub = adj[lnodes]
-        rows = np.repeat(np.arange(len(lnodes)), np.diff(sub.indptr))
+        # the left nodes with a neighbour on the right: gathered from the CSR rows directly
+        # (scipy's row indexing costs 70 µs a split)
+        start = adj.indptr[lnodes]
+        count = adj.indptr[lnodes + 1] - start
+        at = np.repeat(start - np.cumsum(count) + count, count) + np.arange(count.sum())
         cross = np.zeros(len(lnodes), dtype=bool)
-        cross[rows[side[sub.indices]]] = True
+        cross[np.repeat(np.arange(len(lnodes)), count)[side[adj.indices[at]]]] = True
         # popped depth first: left half, right half, then the separator (post-order)
         stack.append((lnodes[cross], True))
         stack.append((nodes[~left], False))
