@@ -75,10 +75,15 @@ class FoldSystem:
             self.lock_scale = np.zeros(h)
         self.bar_dofs = _dofs(model.bars)
         self.hinge_dofs = _dofs(model.hinges)
+        # inside, the hinge elements go in the order of their nodes (sum of node indices): the
+        # tangent's rows go node by node, so its scatter then reads the blocks nearly in order
+        # (a model's bars already are)
+        self._hinge_order = _node_order(model.hinges)
+        hinge_dofs = self.hinge_dofs[self._hinge_order]
         #: flat indices (2, 3, B) and (4, 3, H) of the element nodes' coordinates in ``x.ravel()``
         self._bar_index = self.bar_dofs.T.reshape(2, 3, -1).copy()
-        self._hinge_index = self.hinge_dofs.T.reshape(4, 3, -1).copy()
-        self._gather = _force_gather(self.bar_dofs, self.hinge_dofs, self.n_dof)
+        self._hinge_index = hinge_dofs.T.reshape(4, 3, -1).copy()
+        self._gather = _force_gather(self.bar_dofs, hinge_dofs, self.n_dof)
         self._fold = np.flatnonzero(model.hinge_kind == FOLD)
         self._bend = np.flatnonzero(model.hinge_kind == BEND)
         self._pattern: BlockScatter | None = None
@@ -106,8 +111,9 @@ class FoldSystem:
 
     def tangent_pattern(self, free: np.ndarray | None = None) -> BlockScatter:
         """The tangent's assembly pattern: the whole matrix, or the upper triangle of the
-        free-DOF part for the sorted DOFs ``free`` (pass it to :meth:`evaluate`)."""
-        groups = [(self.model.bars, BAR_PAIRS), (self.model.hinges, PAIRS)]
+        free-DOF part for the sorted DOFs ``free`` (pass it to :meth:`evaluate`; its hinge
+        group is in this system's internal element order)."""
+        groups = [(self.model.bars, BAR_PAIRS), (self.model.hinges[self._hinge_order], PAIRS)]
         return BlockScatter(self.model.n_nodes, groups, free)
 
     def hinge_response(self, theta: np.ndarray, theta0: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -161,7 +167,7 @@ class FoldSystem:
         tangent
             Also assemble the tangent stiffness.
         pattern
-            Its pattern (:meth:`tangent_pattern`); default the whole (3N, 3N) matrix.
+            Its pattern, from :meth:`tangent_pattern`; default the whole (3N, 3N) matrix.
         """
         xf = np.asarray(x, dtype=float).ravel()
         nb = len(self.rest_length)
@@ -170,11 +176,15 @@ class FoldSystem:
             xb[1] - xb[0], self.rest_length, self.bar_ea, self.stiffness.bar_law, tangent=tangent
         )
         d = dihedral_frame(np.take(xf, self._hinge_index))
-        psi, mom, kt = self.hinge_response(d.theta, theta0)
+        order = self._hinge_order
+        theta = np.empty_like(d.theta)
+        theta[order] = d.theta
+        psi, mom, kt = self.hinge_response(theta, theta0)
+        mom_h = mom[order]
         values = np.empty(self._gather.shape[1])  # bar forces f (3, B), hinge M ∇θ (4, 3, H)
         values[: 3 * nb] = f.ravel()
         f_hinge = values[3 * nb :].reshape(d.grad.shape)
-        np.multiply(mom, d.grad, out=f_hinge)
+        np.multiply(mom_h, d.grad, out=f_hinge)
         force = self._gather @ values
         ff = dot_t(f, f)
         scale = float(np.sqrt(2.0 * ff.sum() + _dot(f_hinge, f_hinge)))
@@ -185,9 +195,14 @@ class FoldSystem:
         }
         K = None
         if tangent:
-            K = self._tangent(pattern, k_bar, d, mom, kt)
+            K = self._tangent(pattern, k_bar, d, mom_h, kt[order])
         axial = np.sqrt(ff) * np.sign(strain)
-        return State(energy, force, K, d.theta, mom, strain, axial, scale)
+        return State(energy, force, K, theta, mom, strain, axial, scale)
+
+
+def _node_order(elements: np.ndarray) -> np.ndarray:
+    """Permutation sorting elements (E, n) by the sum of their node indices."""
+    return np.argsort(elements.sum(axis=1), kind="stable")
 
 
 def _dot(a: np.ndarray, b: np.ndarray) -> float:

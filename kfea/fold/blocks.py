@@ -101,7 +101,7 @@ def _tangent_blocks(d: Dihedral, moment: np.ndarray, kt: np.ndarray, out: np.nda
     outer_sum((n, u_ll), (u_ll, n), out=out[3])  # K_ll
     outer_sum((a_ik, m), (m, Q), out=out[7])  # K_ki = K_ikᵀ
     outer_sum((a_lk, n), (n, W), out=out[8])  # K_kl = K_lkᵀ
-    outer_sum((m,), ((kt * gi * gl) * n,), out=out[9])  # K_il = k_t g_i ⊗ g_l
+    np.multiply(m[:, None], ((kt * gi * gl) * n)[None], out=out[9])  # K_il = k_t g_i ⊗ g_l
     outer_sum(  # K_jk
         (m, (A - 1) * Q, n, -B * W),
         (T1 + (A - 1) * a_ik, m, -(T2 + B * a_lk), n),
