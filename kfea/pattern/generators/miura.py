@@ -73,19 +73,17 @@ def miura_ori(
             f"gamma must be an acute angle (< 90 deg), got {gamma!r} rad", where=name
         )
     v = miura_vertices(n, m, a, b, gamma)
-    panels = [
-        Panel(f"P{i}_{j}", [v[i, j], v[i + 1, j], v[i + 1, j + 1], v[i, j + 1]])
-        for j in range(m)
-        for i in range(n)
-    ]
+    # corners and crease ends as array rows (copied faster than lists of vertices)
+    corners = np.stack([v[:-1, :-1], v[1:, :-1], v[1:, 1:], v[:-1, 1:]], axis=2)
+    zig = np.stack([v[:-1], v[1:]], axis=2)  # [i, j]: vertices (i, j), (i + 1, j)
+    straight = np.stack([v[:, :-1], v[:, 1:]], axis=2)  # [i, j]: vertices (i, j), (i, j + 1)
+    panels = [Panel(f"P{i}_{j}", corners[i, j]) for j in range(m) for i in range(n)]
 
     def zigzag(j: int) -> str:
         return "V" if j % 2 == 0 else "M"
 
     hinges = [
-        Hinge(
-            f"Z{i}_{j}", (f"P{i}_{j - 1}", f"P{i}_{j}"), "fold", [v[i, j], v[i + 1, j]], zigzag(j)
-        )
+        Hinge(f"Z{i}_{j}", (f"P{i}_{j - 1}", f"P{i}_{j}"), "fold", zig[i, j], zigzag(j))
         for j in range(1, m)
         for i in range(n)
     ]
@@ -94,7 +92,7 @@ def miura_ori(
             f"S{i}_{j}",
             (f"P{i - 1}_{j}", f"P{i}_{j}"),
             "fold",
-            [v[i, j], v[i, j + 1]],
+            straight[i, j],
             _FLIP[zigzag(j)] if i % 2 == 0 else zigzag(j),
         )
         for i in range(1, n)
