@@ -12,7 +12,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from kfea.errors import InputError
-from kfea.fold.blocks import outer_sum
 from kfea.fold.geometry import dot_t
 
 
@@ -89,7 +88,7 @@ def bar_terms(
     f = s_l * d
     if not tangent:
         return energy, e, f, None
-    dd = outer_sum(((et / L**3) * d,), (d,), out=out)  # (3, 3, B): element axis last
+    dd = np.multiply(((et / L**3) * d)[:, None], d[None], out=out)  # (3, 3, B): element last
     for a in range(3):
         dd[a, a] += s_l
     return energy, e, f, dd
