@@ -130,6 +130,8 @@ class AffineDrift:
         y = x - x.mean(axis=0)
         at = self._inverse @ (self.x0.T @ y + self.ridge * np.eye(3))  # Aᵀ
         r = y - self.x0 @ at
+        if not np.all(np.isfinite(at)):
+            return 0.0, np.inf  # no bound (NaN coordinates): a rebuild says what is wrong
         sigma = float(np.linalg.svd(at, compute_uv=False).min())
         return sigma, float(np.sqrt(np.max(np.einsum("ij,ij->i", r, r))))
 
