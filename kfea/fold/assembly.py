@@ -21,7 +21,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from kfea.fold.bars import bar_terms
-from kfea.fold.blocks import BAR_PAIRS, PAIRS, bar_tangent_blocks, hinge_tangent_blocks
+from kfea.fold.blocks import (
+    BAR_PAIRS,
+    NEGATED,
+    PAIRS,
+    bar_tangent_blocks,
+    hinge_tangent_blocks,
+)
 from kfea.fold.geometry import dihedral_angle, dihedral_frame, dot_t
 from kfea.fold.hinges import lock_response
 from kfea.fold.model import BEND, FOLD, BarHingeModel
@@ -143,7 +149,7 @@ class FoldSystem:
         with self._lock:
             if self._blocks is None:
                 self._blocks = np.empty((10, 3, 3, len(mom)))
-            blocks = hinge_tangent_blocks(d, mom, kt, out=self._blocks)
+            blocks = hinge_tangent_blocks(d, mom, kt, out=self._blocks, negated=True)
             data = hinges @ blocks.reshape(-1)
         data += bars @ k_bar.reshape(-1)
         return pattern.matrix(data)
@@ -213,7 +219,8 @@ def _dot(a: np.ndarray, b: np.ndarray) -> float:
 def _fused_scatter(pattern: BlockScatter, n_bars: int):
     """The pattern's bar and hinge scatter matrices, the bar one taking the blocks ``D``
     (3, 3, B) once — its blocks ``pp, qq, pq = D, D, −D`` folded into the signs of one
-    (nnz, 9B) matrix of the same rows; ``False`` if the pattern does not hold the two
+    (nnz, 9B) matrix of the same rows — and the hinge one negating the blocks
+    :data:`~kfea.fold.blocks.NEGATED`; ``False`` if the pattern does not hold the two
     per-group sparse matrices (its :meth:`~BlockScatter.data` is then used)."""
     from scipy import sparse
 
@@ -231,7 +238,12 @@ def _fused_scatter(pattern: BlockScatter, n_bars: int):
         (sign * bars.data, bars.indices % (9 * n_bars), bars.indptr),
         shape=(bars.shape[0], 9 * n_bars),
     )  # a row is one matrix entry, which a bar reaches through one of its blocks at most
-    return folded, hinges
+    negated = np.isin(hinges.indices // (hinges.shape[1] // 10), NEGATED)
+    signed = sparse.csr_matrix(
+        (np.where(negated, -hinges.data, hinges.data), hinges.indices, hinges.indptr),
+        shape=hinges.shape,
+    )
+    return folded, signed
 
 
 def _force_gather(bar_dofs: np.ndarray, hinge_dofs: np.ndarray, n_dof: int):

@@ -41,8 +41,18 @@ def _mirror_upper(block: np.ndarray) -> None:
         block[b, a] = block[a, b]
 
 
+#: the blocks that :func:`hinge_tangent_blocks` leaves negated when ``negated=True``:
+#: ``K_jj, K_kk, K_ji, K_jl`` (each a negated sum of others: the sums then skip a pass)
+NEGATED = (0, 1, 5, 6)
+
+
 def hinge_tangent_blocks(
-    d: Dihedral, moment: np.ndarray, kt: np.ndarray, out: np.ndarray | None = None
+    d: Dihedral,
+    moment: np.ndarray,
+    kt: np.ndarray,
+    out: np.ndarray | None = None,
+    *,
+    negated: bool = False,
 ) -> np.ndarray:
     """Blocks (10, 3, 3, H) of the hinge tangents ``K = M ∇²θ + k_t ∇θ ∇θᵀ`` for :data:`PAIRS`.
 
@@ -66,6 +76,9 @@ def hinge_tangent_blocks(
         blocks of ``∇²θ``.
     out
         Optional (10, 3, 3, H) array to write into.
+    negated
+        Leave the blocks :data:`NEGATED` with the opposite sign (for a scatter that negates
+        them).
 
     The hinges are taken :data:`CHUNK` at a time.
     """
@@ -76,6 +89,9 @@ def hinge_tangent_blocks(
         part = slice(start, start + CHUNK)
         chunk = Dihedral(*(v[..., part] for v in d))
         _tangent_blocks(chunk, moment[part], kt[part], out[..., part])
+    if not negated:
+        for p in NEGATED:
+            np.negative(out[p], out=out[p])
     return out
 
 
@@ -107,20 +123,19 @@ def _tangent_blocks(d: Dihedral, moment: np.ndarray, kt: np.ndarray, out: np.nda
         (T1 + (A - 1) * a_ik, m, -(T2 + B * a_lk), n),
         out=out[4],
     )
-    K_ii, K_ll, K_jk, K_ji, K_jl, K_ki, K_kl, K_il = (out[p] for p in (2, 3, 4, 5, 6, 7, 8, 9))
-    _neg_sum(K_ji, K_ii, K_ki, K_il.transpose(1, 0, 2))  # K_ji = K_ijᵀ, K_ij = −Σ others of row i
-    _neg_sum(K_jl, K_ll, K_kl, K_il)  # K_jl = K_ljᵀ, K_lj = −(K_ll + K_lk + K_li)
-    _neg_sum(out[0], K_jk, K_ji, K_jl)  # K_jj: row j sums to zero
-    _neg_sum(out[1], K_jk.transpose(1, 0, 2), K_ki, K_kl)  # K_kk: row k sums to zero
-    _mirror_upper(out[0])
-    _mirror_upper(out[1])
-
-
-def _neg_sum(out: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> None:
-    """``out = −(a + b + c)``."""
-    np.add(a, b, out=out)
-    out += c
-    np.negative(out, out=out)
+    # the rest, negated (NEGATED), from the zero block-row sums
+    K_ii, K_ll, K_jk, K_ki, K_kl, K_il = (out[p] for p in (2, 3, 4, 7, 8, 9))
+    mK_jj, mK_kk, mK_ji, mK_jl = (out[p] for p in NEGATED)
+    np.add(K_ii, K_ki, out=mK_ji)  # K_ji = K_ijᵀ, K_ij = −(K_ii + K_ik + K_il)
+    mK_ji += K_il.transpose(1, 0, 2)
+    np.add(K_ll, K_kl, out=mK_jl)  # K_jl = K_ljᵀ, K_lj = −(K_ll + K_lk + K_li)
+    mK_jl += K_il
+    np.subtract(K_jk, mK_ji, out=mK_jj)  # row j: K_jj = −(K_jk + K_ji + K_jl)
+    mK_jj -= mK_jl
+    np.add(K_jk.transpose(1, 0, 2), K_ki, out=mK_kk)  # row k: K_kk = −(K_kj + K_ki + K_kl)
+    mK_kk += K_kl
+    _mirror_upper(mK_jj)
+    _mirror_upper(mK_kk)
 
 
 def dihedral_hessian_blocks(d: Dihedral) -> np.ndarray:
