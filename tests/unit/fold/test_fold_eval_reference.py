@@ -234,3 +234,16 @@ def test_tangent_through_the_patterns_own_product_is_the_same(folded):
     fresh = system.evaluate(1.001 * x, theta0, pattern=_PublicOnly(pattern)).stiffness
     assert np.abs(again.toarray() - fresh.toarray()).max() <= 1e-14 * np.abs(fresh.data).max()
     assert np.abs(fused.toarray() - again.toarray()).max() > 1e-4 * np.abs(fresh.data).max()
+
+
+def test_hinge_blocks_in_chunks_equal_one_pass(folded, monkeypatch):
+    """The hinge tangent blocks are formed a chunk of hinges at a time: chunks of 5 (the last
+    one short) give the same tangent, bit for bit, as one pass."""
+    import kfea.fold.blocks
+
+    system, x, theta0 = folded
+    one = system.evaluate(x, theta0).stiffness
+    monkeypatch.setattr(kfea.fold.blocks, "CHUNK", 5)
+    assert len(system.model.hinges) % 5 != 0
+    chunked = system.evaluate(x, theta0).stiffness
+    assert np.array_equal(one.data, chunked.data)
