@@ -139,9 +139,12 @@ class FoldSystem:
             if self._pattern is None:
                 self._pattern = self.tangent_pattern()
             pattern = self._pattern
-        scatter = self._scatters.get(pattern)
-        if scatter is None:
-            scatter = self._scatters[pattern] = _fused_scatter(pattern, len(self.rest_length))
+        try:
+            scatter = self._scatters.get(pattern)
+            if scatter is None:
+                scatter = self._scatters[pattern] = _fused_scatter(pattern, len(self.rest_length))
+        except TypeError:  # a pattern that cannot be weakly referenced: its own product
+            scatter = False
         if scatter is False:  # a pattern without per-group scatter matrices: its own product
             blocks = [bar_tangent_blocks(k_bar), hinge_tangent_blocks(d, mom, kt)]
             return pattern.matrix(pattern.data(blocks))
