@@ -189,7 +189,7 @@ def _summation(targets: np.ndarray, n_values: int, nnz: int):
     order (a stable sort by position), so each entry is summed in value order."""
     from scipy.sparse import csr_matrix
 
-    per = len(targets) // n_values
+    per = len(targets) // n_values if n_values else 1  # a group without elements: no values
     counts = np.bincount(targets, minlength=nnz + 1)
     order = np.argsort(targets, kind="stable")[: len(targets) - counts[nnz]]
     values = (order // per if per > 1 else order).astype(np.int32)
