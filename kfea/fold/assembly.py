@@ -164,6 +164,7 @@ class FoldSystem:
         *,
         tangent: bool = True,
         pattern: BlockScatter | None = None,
+        bar_force: np.ndarray | None = None,
     ) -> State:
         """Energy parts, internal force (3N,), tangent (CSR, optional) at coordinates ``x``.
 
@@ -177,12 +178,21 @@ class FoldSystem:
             Also assemble the tangent stiffness.
         pattern
             Its pattern, from :meth:`tangent_pattern`; default the whole (3N, 3N) matrix.
+        bar_force
+            Axial bar forces (B,) for the bars' geometric stiffness ``N/ℓ`` in the tangent
+            instead of those at ``x`` (:meth:`kfea.fold.solvers.Newton.solve`: the last
+            converged state's at a predicted point); the force and energy are unaffected.
         """
         xf = np.asarray(x, dtype=float).ravel()
         nb = len(self.rest_length)
         xb = np.take(xf, self._bar_index)  # (2, 3, B)
         e_bar, strain, f, k_bar = bar_terms(
-            xb[1] - xb[0], self.rest_length, self.bar_ea, self.stiffness.bar_law, tangent=tangent
+            xb[1] - xb[0],
+            self.rest_length,
+            self.bar_ea,
+            self.stiffness.bar_law,
+            tangent=tangent,
+            axial_force=bar_force,
         )
         d = dihedral_frame(np.take(xf, self._hinge_index))
         order = self._hinge_order

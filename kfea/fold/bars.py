@@ -71,6 +71,7 @@ def bar_terms(
     *,
     tangent: bool = True,
     out: np.ndarray | None = None,
+    axial_force: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
     """Energy, strain, force and tangent block of bars from their vectors ``d`` (3, B).
 
@@ -78,7 +79,10 @@ def bar_terms(
     ``f = S A/L d`` (3, B) on each bar's second node (its first node takes ``−f``) and, if
     ``tangent``, the block ``D = E_t A/L³ d dᵀ + N/L I`` (3, 3, B) of the bar's 6 × 6 tangent
     ``[[D, −D], [−D, D]]`` (reference sheet §5; ``None`` otherwise), written into ``out`` if
-    given. (3, B) layout: see :mod:`kfea.fold.blocks`.
+    given. (3, B) layout: see :mod:`kfea.fold.blocks`. ``axial_force``: axial forces ``N`` (B,)
+    for the geometric term ``N/ℓ I`` instead of the bars' own ``S A/L`` (the same when they are
+    the bars' own forces; :meth:`kfea.fold.solvers.Newton.solve` passes those of the last
+    converged state at a predicted point).
     """
     L = rest_length
     e = 0.5 * (dot_t(d, d) / L**2 - 1.0)
@@ -89,8 +93,9 @@ def bar_terms(
     if not tangent:
         return energy, e, f, None
     dd = np.multiply(((et / L**3) * d)[:, None], d[None], out=out)  # (3, 3, B): element last
+    geometric = s_l if axial_force is None else axial_force / np.sqrt(dot_t(d, d))
     for a in range(3):
-        dd[a, a] += s_l
+        dd[a, a] += geometric
     return energy, e, f, dd
 
 

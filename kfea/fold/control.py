@@ -28,10 +28,12 @@ def _ramp(newton: Newton, steps: int, set_point: Callable, theta0, callback) -> 
     """Solve at ``s = 1/steps … 1``; ``set_point(s, x)`` gives the start ``x`` and ``f_ext``."""
     x = newton.system.model.nodes.copy()
     out = []
+    bar_force = None  # of the last converged state: the first tangent's bar geometric stiffness
     for n in range(1, steps + 1):
         s = n / steps
         start, f_ext = set_point(s, x)
-        x, state, it = newton.solve(start, theta0, f_ext)
+        x, state, it = newton.solve(start, theta0, f_ext, bar_force=bar_force)
+        bar_force = state.bar_force
         out.append((s, x, state, it))
         if callback and callback(s, x, state):
             break

@@ -170,7 +170,16 @@ def extrapolate(points: Sequence[np.ndarray], s: float) -> np.ndarray:
     return out
 
 
-def _advance(newton: Newton, x, prev: list, theta_from, theta_to, max_cuts: int, order: int):
+def _advance(
+    newton: Newton,
+    x,
+    prev: list,
+    theta_from,
+    theta_to,
+    max_cuts: int,
+    order: int,
+    bar_force: np.ndarray | None = None,
+):
     """Solve at rest angles ``theta_to`` from the frame at ``theta_from``; on failure, cut the
     increment in halves (up to ``max_cuts`` times) and climb back in sub-steps.
 
@@ -190,7 +199,7 @@ def _advance(newton: Newton, x, prev: list, theta_from, theta_to, max_cuts: int,
         guess = extrapolate(points, step / spacing)
         newton.refresh()  # a tangent kept from the last step fails on the new rest angles
         try:
-            xn, state, it = newton.solve(guess, target, zero)
+            xn, state, it = newton.solve(guess, target, zero, bar_force=bar_force)
         except ConvergenceError:
             cuts += 1
             if cuts > max_cuts:
@@ -202,7 +211,7 @@ def _advance(newton: Newton, x, prev: list, theta_from, theta_to, max_cuts: int,
             points = [*points, xn][-(order + 1) :]
         else:
             points, spacing = [x, xn][-(order + 1) :], step
-        x, done = xn, done + step
+        x, done, bar_force = xn, done + step, state.bar_force
     return x, state, iterations
 
 
@@ -269,7 +278,14 @@ def fold(
             theta0 = s * end + (1 - s) * start
             try:
                 xn, state, it = _advance(
-                    newton, x, prev, theta0_prev(result), theta0, max_cuts, predictor_order
+                    newton,
+                    x,
+                    prev,
+                    theta0_prev(result),
+                    theta0,
+                    max_cuts,
+                    predictor_order,
+                    bar_force=state.bar_force,
                 )
             except ConvergenceError as exc:
                 result.stop_kind = "convergence"

@@ -37,22 +37,24 @@ class NewtonOptions:
     ``√rtol`` times it (round-off floor) with an update below ``tol`` times the model size, or
     below ``10 rtol`` times it when fresh Newton steps twice fail to improve it (the attainable
     floor near the nearly singular, nearly flat states of large sheets).
-    ``reuse`` keeps the factorised tangent between iterations and steps while each step with
-    it still cuts the residual by ``slow`` or better (modified Newton); a fresh tangent is
-    factorised otherwise. ``slow = 0.8`` (was 0.5): the kept factor's steps converge linearly
-    at about 0.3–0.7 on rigid Miura folds, and a step just slower than 0.5 was rejected for a
-    second factorisation. 50-step folds (bench_fold, PARDISO, CPU s): 40 × 40 sheet, slow 0.5 /
-    0.7 / 0.9: 97 / 72 / 70 factorisations, 219 / 219 / 232 solves, 6.7 / 5.3 / 4.9 s; 70 × 70,
-    0.7 / 0.8 / 0.9: 121 / 103 / 98 factorisations, 296 / 299 / 405 solves, 25.0 / 23.1 /
-    21.6 s. 0.8 leaves 40 kept-factor solves a 1e-4 cut. ``max_iter = 60`` (was 40): the first load
-    step of studies/fold_vs_fem.py from the flat, singular state takes 38–45 solves.
+    ``reuse`` keeps the factorised tangent between iterations while each step with it still
+    cuts the residual by ``slow`` or better (modified Newton); a fresh tangent is factorised
+    otherwise. Along a path the first tangent of a step is taken at the predicted point with the
+    bars' geometric stiffness from the last converged state (``bar_force`` of
+    :meth:`Newton.solve`): the extrapolated coordinates stretch the stiff bars, and the
+    geometric stiffness ``N/ℓ`` of those spurious forces spoiled the tangent in the soft folding
+    modes — the kept factor then contracted at 0.7–0.96 and a second factorisation followed in
+    most steps. With it, 50-step rigid Miura folds (bench_fold, rtol 1e-6) need about one
+    factorisation and two solves per step at every size: 5 × 5 to 100 × 100 sheets 52–57
+    factorisations and 110–125 solves (were 53 / 135 at 5 × 5, 71 / 223 at 40 × 40 and
+    129 / 362 at 100 × 100). ``slow = 0.8``: a kept factor's steps that converge more
+    slowly are not worth another solve and residual. ``max_iter = 60``: the first load step of
+    studies/fold_vs_fem.py from the flat, singular state takes 38–45 solves.
     ``refactor_cost``: the cost of assembling and factorising a tangent in kept-factor
     iterations (a solve and a residual); a kept factor whose last contraction ratio predicts
-    more than ``refactor_cost + 1`` further iterations to ``rtol`` is refactorised at once
-    (100 × 100 Miura sheet, PARDISO, CPU s: assembly 0.05 + Cholesky 0.11–0.17, solve 0.012 +
-    residual 0.016: about 6–8). Off by default: measured, it did not pay (bench_fold, 50-step
-    folds, factorisations / solves: 50 × 50 sheet 75 / 250 with 6, 75 / 260 without; 70 × 70
-    108 / 296 with 6, 103 / 299 without).
+    more than ``refactor_cost + 1`` further iterations to ``rtol`` is refactorised at once. Off
+    by default: measured before the predicted-force tangent, it did not pay (bench_fold, 50-step
+    folds, factorisations / solves: 50 × 50 sheet 75 / 250 with 6, 75 / 260 without).
     ``linear_solver`` and ``threads`` choose the factorisation (:func:`fold_factorizer`:
     PARDISO when installed, else SuperLU).
     """
@@ -220,10 +222,20 @@ class Newton:
         """Euclidean norm of the out-of-balance force on the free DOFs."""
         return float(np.linalg.norm((f_ext - state.force)[self.free]))
 
-    def evaluate(self, x: np.ndarray, theta0: np.ndarray, *, tangent: bool = True) -> State:
+    def evaluate(
+        self,
+        x: np.ndarray,
+        theta0: np.ndarray,
+        *,
+        tangent: bool = True,
+        bar_force: np.ndarray | None = None,
+    ) -> State:
         """The system's state at ``x``; its tangent (if asked) is the upper triangle of the
-        free-DOF part, regularised, ready for :meth:`factorize`."""
-        state = self.system.evaluate(x, theta0, tangent=tangent, pattern=self.pattern)
+        free-DOF part, regularised, ready for :meth:`factorize` (``bar_force``: the bars'
+        geometric stiffness from these axial forces, :meth:`FoldSystem.evaluate`)."""
+        state = self.system.evaluate(
+            x, theta0, tangent=tangent, pattern=self.pattern, bar_force=bar_force
+        )
         if tangent and self.options.regularise:
             d = state.stiffness.data
             diag = self.pattern.diagonal
@@ -246,9 +258,20 @@ class Newton:
         return state
 
     def solve(
-        self, x: np.ndarray, theta0: np.ndarray, f_ext: np.ndarray
+        self,
+        x: np.ndarray,
+        theta0: np.ndarray,
+        f_ext: np.ndarray,
+        *,
+        bar_force: np.ndarray | None = None,
     ) -> tuple[np.ndarray, State, int]:
         """Equilibrate from ``x`` (fixed entries already at their prescribed values).
+
+        ``bar_force``: axial bar forces (``State.bar_force`` of the last converged state of a
+        path) for the bars' geometric stiffness in the first tangent, when no factor is kept —
+        ``x`` is then a predicted point whose bar stretch is an artefact of the extrapolation
+        (:class:`NewtonOptions`). Convergence is judged on the true residual, so the solution
+        does not depend on it.
 
         Returns the converged coordinates, the state there (without tangent) and the number of
         linear solves.
@@ -265,7 +288,7 @@ class Newton:
         if not opt.reuse:
             self._solve = None
         # no kept factor: residual and tangent from one evaluation, factorised when needed
-        state = self.evaluate(x, theta0, tangent=self._solve is None)
+        state = self.evaluate(x, theta0, tangent=self._solve is None, bar_force=bar_force)
         fresh = False
         r_norm = self.residual_norm(state, f_ext)
         ref = self.system.force_unit + float(np.linalg.norm(f_ext))

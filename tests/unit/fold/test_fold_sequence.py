@@ -1,5 +1,7 @@
 """Fold sequences, targets, the penetration and lock stops, supports."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 
@@ -82,7 +84,7 @@ def test_penetration_stops_at_last_valid_frame():
     assert not result.completed and result.stop_kind == "penetration"
     assert "P0" in result.stop_reason and "P2" in result.stop_reason
     last = np.degrees(result.hinge_fold_angles()["H1"])
-    assert 115 < last <= 120 + 1e-6
+    assert 115 - 1e-6 < last <= 120 + 1e-6  # the frame before the 120° touch
     assert len(intersecting_pairs(result.last.x, model.triangles)) == 0
 
 
@@ -164,12 +166,13 @@ def test_cut_steps_keep_the_predictor_at_its_degree(monkeypatch):
         def refresh(self):
             pass
 
-        def solve(self, guess, target, f_ext):  # converges only for sub-steps of 1/16
+        def solve(self, guess, target, f_ext, bar_force=None):  # converges for sub-steps ≤ 1/16
             if np.abs(target - self.at).max() > 0.07:
                 raise ConvergenceError("step too long")
             errors.append(np.abs(guess - path(target)).max())
             self.at = target
-            return path(target) + 1e-7 * rng.standard_normal((2, 3)), None, 1
+            state = SimpleNamespace(bar_force=None)
+            return path(target) + 1e-7 * rng.standard_normal((2, 3)), state, 1
 
     original = sequence.extrapolate
 
