@@ -85,18 +85,59 @@ class PardisoFactorizer:
         self.threads = int(mkl.MKL_Domain_Get_Max_Threads(ctypes.c_int(4)))  # 4: PARDISO domain
         self._upper = Triangle(upper=True)
         self._current = None  # the matrix of the factorisation PARDISO holds
+        self._indices = None  # (indptr, indices) of the last pattern and their 1-based copies
         self._analysed: tuple[np.ndarray, np.ndarray] | None = None  # its (indptr, indices)
         self.analyses = 0
         self.factorizations = 0
 
     def _phase(self, phase: int, A: sparse.csr_matrix, b: np.ndarray | None = None):
-        self._solver.set_phase(phase)
         rhs = np.zeros((A.shape[0], 1)) if b is None else np.asfortranarray(b, dtype=float)
         try:
-            return self._solver._call_pardiso(A, rhs)
+            return self._call(phase, A, rhs)
         except self._error as exc:
             self._analysed = self._current = None
             raise LinearSolveError(f"PARDISO failed in phase {phase}: {exc}") from None
+
+    def _one_based(self, A: sparse.csr_matrix) -> tuple[np.ndarray, np.ndarray]:
+        """PARDISO's 1-based ``ia, ja`` of ``A``'s pattern, kept while ``A`` shares its index
+        arrays (``pypardiso`` copies both on every call: 2 × 1.1 M entries per solve of a
+        100 × 100 Miura sheet's tangent)."""
+        kept = self._indices
+        if kept is None or not (A.indptr is kept[0] and A.indices is kept[1]):
+            ia = A.indptr.astype(np.int32) + 1
+            ja = A.indices.astype(np.int32) + 1
+            kept = self._indices = (A.indptr, A.indices, ia, ja)
+        return kept[2], kept[3]
+
+    def _call(self, phase: int, A: sparse.csr_matrix, b: np.ndarray) -> np.ndarray:
+        """One PARDISO call (``pypardiso``'s ``_call_pardiso`` with the kept 1-based pattern)."""
+        solver = self._solver
+        ia, ja = self._one_based(A)
+        x = np.zeros_like(b)
+        error = ctypes.c_int32(0)
+        int_p, double_p = ctypes.POINTER(ctypes.c_int32), ctypes.POINTER(ctypes.c_double)
+        data = np.ascontiguousarray(A.data, dtype=float)
+        solver._mkl_pardiso(
+            solver.pt.ctypes.data_as(ctypes.POINTER(solver._pt_type[0])),
+            ctypes.byref(ctypes.c_int32(1)),  # maxfct
+            ctypes.byref(ctypes.c_int32(1)),  # mnum
+            ctypes.byref(ctypes.c_int32(solver.mtype)),
+            ctypes.byref(ctypes.c_int32(phase)),
+            ctypes.byref(ctypes.c_int32(A.shape[0])),
+            data.ctypes.data_as(double_p),
+            ia.ctypes.data_as(int_p),
+            ja.ctypes.data_as(int_p),
+            solver.perm.ctypes.data_as(int_p),
+            ctypes.byref(ctypes.c_int32(1 if b.ndim == 1 else b.shape[1])),  # nrhs
+            solver.iparm.ctypes.data_as(int_p),
+            ctypes.byref(ctypes.c_int32(solver.msglvl)),
+            b.ctypes.data_as(double_p),
+            x.ctypes.data_as(double_p),
+            ctypes.byref(error),
+        )
+        if error.value != 0:
+            raise self._error(error.value)
+        return np.ascontiguousarray(x)
 
     def _factor(self, A: sparse.csr_matrix) -> None:
         done = self._analysed
