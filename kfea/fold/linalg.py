@@ -7,8 +7,12 @@ positive definite, and Cholesky is about a third cheaper than the Bunch–Kaufma
 (30,597-DOF tangent of a 100 × 100 Miura sheet, 2 threads: 0.11 vs 0.17 s CPU, same
 2.5 GFlop, 6.6 M factor entries) — then, once a tangent is not positive definite, as LDLᵀ. A
 factor whose first solve leaves a residual above :data:`FOLD_RESIDUAL_TOL` is replaced by
-SuperLU in symmetric mode on the nested-dissection order (:mod:`kfea.fold.ordering`), which is
-also the choice without ``pypardiso`` and for small models.
+SuperLU in symmetric mode on the nested-dissection order (:mod:`kfea.fold.ordering`). Without
+``pypardiso`` (and for small models) kfea's own multifrontal LDLᵀ
+(:mod:`kfea.fem.multifrontal`) factorises them, with the same check and SuperLU where it fails:
+1.3–2× faster than SuperLU at every size measured (bench_fold, 50-step folds, factorisation CPU
+s SuperLU / multifrontal: 10 × 10 sheet 0.079 / 0.052, 20 × 20 0.32 / 0.19, 40 × 40 2.39 / 1.11,
+70 × 70 11.2 / 4.5).
 """
 
 from __future__ import annotations
@@ -26,10 +30,10 @@ from kfea.errors import LinearSolveError
 #: flat 100 x 100 Miura sheet)
 FOLD_RESIDUAL_TOL = 1e-6
 
-#: free DOFs below which ``"auto"`` keeps SuperLU: loading MKL (about 0.5 s CPU once) is not
-#: repaid (bench_fold, 50-step folds, CPU s SuperLU / PARDISO: 1,323 DOF 0.98 / 1.39, 5,043
-#: DOF 6.05 / 5.30, 30,603 DOF 113 / 67)
-PARDISO_MIN_DOF = 3000
+#: free DOFs below which ``"auto"`` keeps the multifrontal LDLᵀ although PARDISO is installed
+#: (bench_fold, 50-step folds, fold CPU s multifrontal / PARDISO: 363 DOF 0.17 / 0.19, 1,323
+#: DOF 0.41 / 0.32, 2,883 DOF 0.94 / 0.58)
+PARDISO_MIN_DOF = 1000
 
 
 def symmetric_from_upper(U: sparse.csr_matrix) -> sparse.csr_matrix:
@@ -112,8 +116,10 @@ class TangentFactorizer:
     choice
         ``"auto"``: PARDISO (Cholesky, then LDLᵀ once a tangent is indefinite) when
         ``pypardiso`` is installed and the model has at least :data:`PARDISO_MIN_DOF` free
-        DOFs (``n_free``), with SuperLU for the solves PARDISO gets wrong; otherwise SuperLU.
-        ``"pardiso"``: the PARDISO chain regardless of size. ``"superlu"``: SuperLU alone.
+        DOFs (``n_free``), with SuperLU for the solves PARDISO gets wrong; otherwise the
+        multifrontal LDLᵀ, with SuperLU for its failures and wrong solves (``"multifrontal"``:
+        that chain regardless). ``"pardiso"``: the PARDISO chain regardless of size.
+        ``"superlu"``: SuperLU alone.
         Other names and callables: :func:`kfea.fem.linear.get_linear_solver`, on the whole
         symmetric matrix.
     threads
@@ -125,13 +131,14 @@ class TangentFactorizer:
     Attributes
     ----------
     backend
-        ``"pardiso-cholesky"``, ``"pardiso-ldlt"``, ``"superlu"`` or the solver's name: what
-        factorised the last tangent.
+        ``"pardiso-cholesky"``, ``"pardiso-ldlt"``, ``"multifrontal"``, ``"superlu"`` or the
+        solver's name: what factorised the last tangent.
     factorizations, fallbacks
         Tangents factorised; solves redone by SuperLU.
     counts
-        Factorisations per backend (failed PARDISO attempts count as ``"cholesky-failed"`` and
-        ``"ldlt-failed"``; SuperLU then factorises an LDLᵀ failure).
+        Factorisations per backend (failed attempts count as ``"cholesky-failed"``,
+        ``"ldlt-failed"`` and ``"multifrontal-failed"``; SuperLU then factorises an LDLᵀ or
+        multifrontal failure).
     """
 
     def __init__(
@@ -151,16 +158,21 @@ class TangentFactorizer:
         self._other = None
         self._cholesky = self._ldlt = None
         self._indefinite = False  # the last tangent was not positive definite: LDLᵀ first
+        self._taken_over = False
         self._pardiso = choice == "pardiso" or (
             choice == "auto"
             and linear.has_pardiso()
             and (n_free is None or n_free >= PARDISO_MIN_DOF)
         )
+        self._frontal = None  # kfea's multifrontal LDLᵀ, made on first use
+        self._use_frontal = choice == "multifrontal" or (choice == "auto" and not self._pardiso)
         if choice == "pardiso":
             self._cholesky = _pardiso(threads, cholesky=True)  # fails now if not installed
-        elif choice not in ("auto", "superlu"):
+        elif choice not in ("auto", "superlu", "multifrontal"):
             self._other = linear.get_linear_solver(choice)
-        self.backend = "superlu" if not self._pardiso else "pardiso-cholesky"
+        self.backend = "pardiso-cholesky" if self._pardiso else "superlu"
+        if self._use_frontal:
+            self.backend = "multifrontal"
         if self._other is not None:
             self.backend = getattr(choice, "__name__", str(choice))
 
@@ -174,11 +186,18 @@ class TangentFactorizer:
         self.factorizations += 1
         if self._other is not None:
             return self._other(symmetric_from_upper(U))
-        if not self._pardiso:
+        self._taken_over = False  # SuperLU factorised a tangent the first choice failed on
+        if self._pardiso:
+            inner = self._factor_pardiso(U)
+        elif self._use_frontal:
+            inner = self._factor_frontal(U)
+        else:
             self.backend = "superlu"
             self._count(self.backend)
             return self._superlu(U)
-        inner = self._factor_pardiso(U)
+        if self._taken_over:
+            self._count("superlu")
+            return inner
         fallback: list[Callable] = []
         checked = []
 
@@ -202,6 +221,21 @@ class TangentFactorizer:
     def _count(self, name: str) -> None:
         self.counts[name] = self.counts.get(name, 0) + 1
 
+    def _factor_frontal(self, U):
+        """kfea's multifrontal LDLᵀ of the whole symmetric matrix; SuperLU where it fails (a
+        singular pivot block: pivots are not delayed across fronts)."""
+        from kfea.fem.multifrontal import MultifrontalFactorizer
+
+        if self._frontal is None:
+            self._frontal = MultifrontalFactorizer()
+        try:
+            solve = self._frontal(symmetric_from_upper(U))
+        except LinearSolveError:
+            return self._take_over(U, "multifrontal-failed")
+        self.backend = "multifrontal"
+        self._count(self.backend)
+        return solve
+
     def _factor_pardiso(self, U):
         if not self._indefinite:
             if self._cholesky is None:
@@ -219,16 +253,20 @@ class TangentFactorizer:
         try:
             solve = self._ldlt(U)
         except LinearSolveError:  # SuperLU factorises this one
-            self.fallbacks += 1
-            self._count("ldlt-failed")
-            self.backend = "superlu"
-            self._count(self.backend)
-            return self._superlu(U)
+            return self._take_over(U, "ldlt-failed")
         self.backend = "pardiso-ldlt"
         self._count(self.backend)
         negative = self._ldlt.inertia[1]
         self._indefinite = negative > 0 or self._ldlt.perturbed_pivots > 0
         return solve
+
+    def _take_over(self, U, failed: str):
+        """SuperLU's factorisation of a tangent the first choice failed on (counted as
+        ``failed``)."""
+        self.fallbacks += 1
+        self._count(failed)
+        self.backend, self._taken_over = "superlu", True
+        return self._superlu(U)
 
     def _superlu(self, U):
         K = symmetric_from_upper(U)

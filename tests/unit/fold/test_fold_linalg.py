@@ -79,7 +79,7 @@ def _spd_and_indefinite(side=55):
     return (sparse.triu(lap + s * sparse.identity(n)).tocsr() for s in (0.1, -0.37))
 
 
-@pytest.mark.parametrize("choice", ["superlu", "pardiso", "qdldl"])
+@pytest.mark.parametrize("choice", ["superlu", "pardiso", "qdldl", "multifrontal"])
 def test_factorizations_solve_both_definite_and_indefinite_tangents(choice):
     if choice == "pardiso" and not has_pardiso():
         pytest.skip("pypardiso not installed")
@@ -96,12 +96,12 @@ def test_factorizations_solve_both_definite_and_indefinite_tangents(choice):
         assert f._cholesky.analyses == 1  # the failed attempt kept its symbolic analysis
 
 
-def test_auto_keeps_superlu_for_small_models(monkeypatch):
+def test_auto_keeps_the_multifrontal_ldlt_for_small_models(monkeypatch):
     import sys
 
     from kfea.fold.linalg import PARDISO_MIN_DOF
 
-    assert TangentFactorizer("auto", n_free=PARDISO_MIN_DOF - 1).backend == "superlu"
+    assert TangentFactorizer("auto", n_free=PARDISO_MIN_DOF - 1).backend == "multifrontal"
     if has_pardiso():
         assert TangentFactorizer("auto", n_free=PARDISO_MIN_DOF).backend == "pardiso-cholesky"
     monkeypatch.setitem(sys.modules, "pypardiso", None)  # as if not installed
@@ -109,6 +109,7 @@ def test_auto_keeps_superlu_for_small_models(monkeypatch):
 
     with pytest.raises(InputError, match="pypardiso"):
         TangentFactorizer("pardiso")
+    assert TangentFactorizer("auto", n_free=10**6).backend == "multifrontal"  # no PARDISO
     with pytest.raises(InputError, match="unknown linear_solver"):
         TangentFactorizer("cholmod")
 
@@ -201,3 +202,31 @@ def test_a_failed_ldlt_is_factorised_by_superlu_and_reported_so():
     assert np.linalg.norm(upper_matvec(indefinite, x) - rhs) <= 1e-10 * np.linalg.norm(rhs)
     assert f.backend == "superlu" and f.fallbacks == 1
     assert f.counts == {"ldlt-failed": 1, "superlu": 1}
+
+
+def test_a_failed_multifrontal_factor_is_factorised_by_superlu_and_reported_so(monkeypatch):
+    """The multifrontal LDLᵀ failing on a tangent (a singular pivot block): SuperLU factorises
+    it, the backend and counts say so, and the solve is exact; the next tangent is tried with
+    the multifrontal again."""
+    from kfea.errors import LinearSolveError
+    from kfea.fem import multifrontal
+
+    spd, indefinite = _spd_and_indefinite(20)
+    f = TangentFactorizer("multifrontal", order=np.arange(spd.shape[0]))
+    rhs = np.random.default_rng(7).normal(size=spd.shape[0])
+    calls = []
+
+    def fails(self, K):
+        calls.append(K.shape)
+        raise LinearSolveError("singular pivot block")
+
+    original = multifrontal.MultifrontalFactorizer.__call__
+    monkeypatch.setattr(multifrontal.MultifrontalFactorizer, "__call__", fails)
+    x = f(indefinite)(rhs)
+    assert np.linalg.norm(upper_matvec(indefinite, x) - rhs) <= 1e-10 * np.linalg.norm(rhs)
+    assert f.backend == "superlu" and f.fallbacks == 1 and calls
+    monkeypatch.setattr(multifrontal.MultifrontalFactorizer, "__call__", original)
+    x = f(spd)(rhs)
+    assert np.linalg.norm(upper_matvec(spd, x) - rhs) <= 1e-10 * np.linalg.norm(rhs)
+    assert f.backend == "multifrontal"
+    assert f.counts == {"multifrontal-failed": 1, "superlu": 1, "multifrontal": 1}

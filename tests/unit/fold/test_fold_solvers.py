@@ -62,8 +62,8 @@ def test_fold_factorizer_choices():
     assert fold_factorizer("superlu").backend == "superlu"  # symmetric mode, nested dissection
     auto = fold_factorizer("auto", threads=1, n_free=PARDISO_MIN_DOF)
     assert isinstance(auto, TangentFactorizer)
-    assert auto.backend == ("pardiso-cholesky" if has_pardiso() else "superlu")
-    assert fold_factorizer("auto", n_free=PARDISO_MIN_DOF - 1).backend == "superlu"
+    assert auto.backend == ("pardiso-cholesky" if has_pardiso() else "multifrontal")
+    assert fold_factorizer("auto", n_free=PARDISO_MIN_DOF - 1).backend == "multifrontal"
     assert FOLD_RESIDUAL_TOL == 1e-6
 
 
