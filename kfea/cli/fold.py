@@ -159,13 +159,17 @@ def _read_json(path: Path) -> Any:
 
 def build(args: argparse.Namespace):
     """Pattern → model → system and the stages to run (shared with tests)."""
-    from kfea.errors import InputError
+    from kfea.errors import InputError, KfeaError
     from kfea.fold import FoldSystem, Stiffness, from_pattern, parse_sequence, targets_from_pattern
     from kfea.fold.bars import BarLaw
     from kfea.io import read_pattern
 
     pattern = read_pattern(args.pattern, units=args.units)
-    model = from_pattern(pattern, triangulation=args.triangulation)
+    try:
+        model = from_pattern(pattern, triangulation=args.triangulation)
+    except KfeaError as exc:  # the model names the pattern's element; say which file too
+        where = f"{args.pattern}: {exc.where}" if exc.where else str(args.pattern)
+        raise type(exc)(exc.message, where=where) from None
     thickness = args.thickness or pattern.thickness
     if thickness is None:
         raise InputError("give --thickness (the pattern has none)")
@@ -204,7 +208,8 @@ def build(args: argparse.Namespace):
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run ``kfea fold``; exit 0 (done, or stopped at penetration/lock), 3 (no convergence)."""
+    """Run ``kfea fold``; exit 0 (folded to the targets), 1 (stopped at the last valid frame:
+    panels penetrate or a fold locked; the JSON says why), 3 (no convergence)."""
     from kfea.cli.common import Progress
     from kfea.errors import InputError
     from kfea.fold import NewtonOptions, fold
@@ -246,7 +251,7 @@ def run(args: argparse.Namespace) -> int:
         emit_json(doc)
     else:
         _table(doc)
-    return 3 if result.stop_kind == "convergence" else 0
+    return {None: 0, "convergence": 3}.get(result.stop_kind, 1)
 
 
 def _table(doc: dict[str, Any]) -> None:
