@@ -11,7 +11,9 @@ with ``vertices_coords`` in the file's unit and ``edges_foldAngle`` in degrees).
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -48,6 +50,8 @@ def pattern_from_fold(
         Length unit of the coordinates when ``frame_unit`` is missing or ``"unit"`` (default
         metres); otherwise ``frame_unit`` is used.
     """
+    if not isinstance(data, Mapping):
+        raise PatternError(f"FOLD data is a JSON object, got {type(data).__name__}", where=where)
     frame_unit = data.get("frame_unit", "unit")
     unit = (unit or "m") if frame_unit in (None, "unit") else str(frame_unit)
     f = length_factor(unit)
@@ -120,9 +124,26 @@ def pattern_from_fold(
 
 
 def from_fold(
-    data: Mapping[str, Any], *, unit: str | None = None, triangulation: str = "N4B5"
+    data: Mapping[str, Any] | str | os.PathLike,
+    *,
+    unit: str | None = None,
+    triangulation: str = "N4B5",
 ) -> BarHingeModel:
-    """The bar-and-hinge model of a FOLD dict (see :func:`pattern_from_fold`)."""
+    """The bar-and-hinge model of a FOLD dict (:func:`pattern_from_fold`) or a FOLD file.
+
+    A file is read by kfea's FOLD reader (:func:`kfea.io.read_pattern`, as ``kfea fold`` reads
+    it; ``unit`` is its ``units=`` for files whose ``frame_unit`` is missing or ``"unit"``), and
+    its errors name the file.
+    """
+    if isinstance(data, (str, os.PathLike)):
+        from kfea.io import read_pattern
+
+        pattern = read_pattern(Path(data), units=unit, format="fold")
+        try:
+            return from_pattern(pattern, triangulation=triangulation)
+        except PatternError as exc:
+            where = f"{data}: {exc.where}" if exc.where else str(data)
+            raise PatternError(exc.message, where=where) from None
     return from_pattern(pattern_from_fold(data, unit=unit), triangulation=triangulation)
 
 
