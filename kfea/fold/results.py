@@ -138,6 +138,9 @@ class FoldResult:
             "wall_s": self.wall_s,
             "energy_J": last.energy,
             "fold_angle_rad": self.hinge_fold_angles(),
+            # the rest angles the hinges are driven to at the last frame: where the fold would
+            # sit without the rest of the sheet (compare with fold_angle_rad)
+            "rest_fold_angle_rad": _per_hinge(m, np.pi - last.theta0, mean=True),
             "actuation_moment_N_m": act,
             "actuation_moment_per_length_N": {k: v / lengths[k] for k, v in act.items()},
             "max_abs_bar_strain": float(np.abs(last.bar_strain).max())

@@ -101,6 +101,7 @@ def test_issue_command_line_on_a_generated_pattern(generated, tmp_path, capsys):
     assignment = {h.id: h.assignment for h in read_pattern(generated / "miura.kfea.json").hinges}
     for name, rho in doc["fold_angle_rad"].items():
         assert np.sign(rho) == (1 if assignment[name] == "V" else -1) and abs(rho) > 1.0
+        assert doc["rest_fold_angle_rad"][name] == pytest.approx(np.sign(rho) * math.pi / 2)
         assert np.sign(doc["actuation_moment_N_m"][name]) == np.sign(rho)
     assert all(doc["energy_J"][k] > 0 for k in ("stretching_J", "folding_J", "bending_J"))
     assert set(doc["reaction_N"]) and doc["max_abs_bar_strain"] > 0
@@ -169,6 +170,7 @@ def test_sequence_file_folds_one_fold_after_the_other(tmp_path, capsys):
     assert code == 0 and doc["completed"] and doc["frames"] == 6, err
     mid, end = doc["path"][3]["fold_angle_rad"], doc["path"][-1]["fold_angle_rad"]
     assert mid["H1"] == pytest.approx(math.pi / 3, abs=1e-6) and abs(mid["H2"]) < 1e-6
+    assert doc["rest_fold_angle_rad"] == pytest.approx({"H1": math.pi / 3, "H2": math.pi / 3})
     assert end["H1"] == pytest.approx(math.pi / 3, abs=1e-6)
     assert end["H2"] == pytest.approx(math.pi / 3, abs=1e-6)
     assert [p["stage"] for p in doc["path"]] == [0, 1, 1, 1, 2, 2]
@@ -188,6 +190,7 @@ def test_penetration_stops_at_the_last_valid_frame_and_exits_1(tmp_path, capsys)
     assert "stopped at the last valid frame" in err and doc["stop_reason"] in err
     last = math.degrees(doc["fold_angle_rad"]["H1"])
     assert 115 - 1e-6 < last <= 120 + 1e-6
+    assert math.degrees(doc["rest_fold_angle_rad"]["H1"]) == pytest.approx(last, abs=1e-6)
     written = json.loads((tmp_path / "s.fold").read_text())
     assert len(written["file_frames"]) == doc["frames"]  # the valid frames only
 
