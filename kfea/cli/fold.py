@@ -25,7 +25,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="fold a pattern from flat (bar-and-hinge model): frames, energies, actuation moments",
         description="Fold a pattern from flat by ramping the fold hinges' rest angles, all at once "
         "(--to) or as a fold sequence (--sequence). Stops at the last valid frame when panels "
-        "penetrate or a fold locks. Quantities take units: '90 deg', '3 GPa', '0.2 mm'.",
+        "penetrate or a fold locks (exit 1; the JSON says why). Quantities take units: "
+        "'90 deg', '3 GPa', '0.2 mm'.",
     )
     p.add_argument(
         "pattern", metavar="PATTERN_FILE", help="pattern file (.kfea.json, .fold, .svg, ...)"
@@ -74,7 +75,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="Newton tolerance relative to the fold hinges' force scale [1e-8]",
     )
     p.add_argument("--units", help="length unit of files that carry none (e.g. mm)")
-    p.add_argument("--animate", type=Path, metavar="GIF", help="write an animation")
+    p.add_argument(
+        "--animate", type=Path, metavar="GIF", help="write an animation (.gif; .mp4 with ffmpeg)"
+    )
     p.add_argument("--vtu", type=Path, metavar="PVD", help="write a VTU series with a .pvd index")
     p.add_argument("--fold-out", type=Path, metavar="FOLD", help="write FOLD frames")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
@@ -193,6 +196,8 @@ def build(args: argparse.Namespace):
     system = FoldSystem(model, stiffness)
     if args.steps < 1:
         raise InputError(f"--steps must be ≥ 1, got {args.steps}")
+    if args.sequence is not None and args.to is not None:
+        raise InputError("give --to (every fold at once) or --sequence FILE, not both")
     if args.sequence is not None:
         data = _read_json(args.sequence)
         if isinstance(data, dict) and isinstance(data.get("stages"), list):
@@ -218,6 +223,10 @@ def run(args: argparse.Namespace) -> int:
     if not 0 < args.rtol < 1:
         raise InputError(f"--rtol must be in (0, 1), got {args.rtol}")
 
+    if args.animate:
+        from kfea.fold.export import animation_writer
+
+        animation_writer(args.animate)  # a bad extension fails now, not after the solve
     pattern, system, stages = build(args)
     result = fold(
         system,

@@ -1,4 +1,5 @@
-"""Write a fold simulation: VTU series with a ParaView ``.pvd`` index, a GIF animation, FOLD.
+"""Write a fold simulation: VTU series with a ParaView ``.pvd`` index, a GIF (or MP4)
+animation, FOLD frames.
 
 All writes are atomic (:func:`kfea.fileio.atomic_path`).
 """
@@ -72,15 +73,38 @@ def save_vtu(result: FoldResult, path: str | Path, *, every: int = 1) -> list[Pa
     return [pvd_path, *written]
 
 
+ANIMATION_WRITERS = {".gif": "pillow", ".mp4": "ffmpeg"}
+
+
+def animation_writer(path: str | Path) -> str:
+    """The matplotlib writer of an animation file by its extension: ``.gif`` (Pillow) or
+    ``.mp4`` (ffmpeg, when installed); anything else is an :class:`InputError` — raised before
+    a long solve, not after it."""
+    from kfea.errors import InputError
+
+    suffix = Path(path).suffix.lower()
+    if suffix not in ANIMATION_WRITERS:
+        raise InputError("an animation is a .gif or .mp4 file", where=str(path))
+    writer = ANIMATION_WRITERS[suffix]
+    if writer == "ffmpeg":
+        from matplotlib.animation import writers
+
+        if not writers.is_available("ffmpeg"):
+            raise InputError("writing MP4 needs ffmpeg on the PATH; write a .gif", where=str(path))
+    return writer
+
+
 def save_gif(
     result: FoldResult, path: str | Path, *, every: int = 1, fps: int = 10, dpi: int = 80
 ) -> Path:
-    """Render the motion as a GIF (matplotlib, Agg; Pillow writer)."""
+    """Render the motion as an animation (matplotlib, Agg): a GIF (Pillow) or, with ffmpeg
+    installed, an MP4 — by the extension of ``path`` (:func:`animation_writer`)."""
+    writer = animation_writer(path)
     import matplotlib
 
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     m = result.model
@@ -110,7 +134,8 @@ def save_gif(
     anim = FuncAnimation(fig, update, frames=len(frames), blit=False)
     path = Path(path)
     try:
-        _atomic(path, lambda p: anim.save(p, writer=PillowWriter(fps=fps), dpi=dpi))
+        chosen = PillowWriter(fps=fps) if writer == "pillow" else FFMpegWriter(fps=fps)
+        _atomic(path, lambda p: anim.save(p, writer=chosen, dpi=dpi))
     finally:
         plt.close(fig)
     return path

@@ -233,3 +233,25 @@ def test_bad_input_is_one_line_naming_the_element_exit_2(case, needle, tmp_path,
     named = "seq.json" if case == "missing hinge" else src.stem if case == "no folds" else src.name
     assert needle in lines[0] and named in lines[0]
     assert "Traceback" not in cap.err
+
+
+def test_animation_and_option_errors_come_before_the_solve(tmp_path, capsys):
+    """``--animate`` takes .gif (and .mp4 where ffmpeg is installed); another extension, or an
+    MP4 without ffmpeg, is exit 2 before any solving (it used to be a Pillow traceback after
+    the whole fold). ``--to`` together with ``--sequence`` is ambiguous: exit 2."""
+    from matplotlib.animation import writers
+
+    strip = strip_fold(tmp_path / "strip.fold")
+    argv = [strip, "--to", "60deg", "--steps", "2", "--thickness", "0.2 mm", *ANALYTIC]
+    code, _, err = kfea([*argv, "--animate", tmp_path / "out.avi"], capsys)
+    assert code == 2 and "out.avi: an animation is a .gif or .mp4 file" in err
+    assert "[1/2]" not in err and not (tmp_path / "out.avi").exists()  # no step was solved
+    code, doc, err = kfea([*argv, "--animate", tmp_path / "out.mp4"], capsys)
+    if writers.is_available("ffmpeg"):
+        assert code == 0 and (tmp_path / "out.mp4").stat().st_size > 0
+    else:
+        assert code == 2 and "needs ffmpeg" in err and doc is None
+    seq = tmp_path / "seq.json"
+    seq.write_text(json.dumps({"stages": [{"hinges": {"H1": "30 deg"}}]}))
+    code, _, err = kfea([*argv, "--sequence", seq], capsys)
+    assert code == 2 and "not both" in err
