@@ -255,3 +255,30 @@ def test_animation_and_option_errors_come_before_the_solve(tmp_path, capsys):
     seq.write_text(json.dumps({"stages": [{"hinges": {"H1": "30 deg"}}]}))
     code, _, err = kfea([*argv, "--sequence", seq], capsys)
     assert code == 2 and "not both" in err
+
+
+def test_a_fold_that_locks_stops_at_the_last_valid_frame_and_exits_1(generated, tmp_path, capsys):
+    """A fold sequence drives only the zigzag folds Z0_1, Z1_1 of the generated 2 × 2 Miura
+    sheet to −170°, with --hinge-table giving them 10⁴ times the stiffness of the straight
+    folds. The straight folds follow the rigid Miura kinematics (Schenk & Guest:
+    ρ_s = 2 atan(cos γ tan(ρ_z / 2)), γ = 60°) into their default angle limit θ₁ = 45°
+    (ρ = 135°): the run stops there, 'locked', names the fold and exits 1."""
+    stiff = {"angle_rad": [0, 1, 2, 3], "stiffness_N_m_per_rad": [1e-3] * 4, "width_m": 0.01}
+    soft = {**stiff, "stiffness_N_m_per_rad": [1e-7] * 4}
+    tables = tmp_path / "tables.json"
+    tables.write_text(json.dumps({"Z0_1": stiff, "Z1_1": stiff, "default": soft}))
+    seq = tmp_path / "zigzag.json"
+    seq.write_text(
+        json.dumps({"stages": [{"hinges": {"Z0_1": "-170 deg", "Z1_1": "-170 deg"}, "steps": 34}]})
+    )
+    argv = [generated / "miura.kfea.json", "--sequence", seq, "--hinges", "library"]
+    argv += ["--hinge-table", tables, "--modulus", "3 GPa", "--json"]
+    code, doc, err = kfea(argv, capsys)
+    assert code == 1 and doc["stop_kind"] == "locked" and not doc["completed"]
+    assert "angle limit" in doc["stop_reason"] and "fold hinge S1_" in doc["stop_reason"]
+    assert doc["stop_reason"] in err
+    rho = doc["fold_angle_rad"]
+    assert max(abs(rho["S1_0"]), abs(rho["S1_1"])) <= math.radians(135)
+    assert abs(rho["Z0_1"]) > math.radians(150)  # well into the fold when it locked
+    straight = 2 * math.atan(math.cos(math.radians(60)) * math.tan(abs(rho["Z0_1"]) / 2))
+    assert abs(rho["S1_0"]) == pytest.approx(straight, abs=math.radians(0.5))
