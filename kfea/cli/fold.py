@@ -208,7 +208,12 @@ def build(args: argparse.Namespace):
     else:
         from kfea.fold.sequence import Stage
 
-        stages = [Stage(targets_from_pattern(model, args.to), args.steps, "all")]
+        try:
+            targets = targets_from_pattern(model, args.to)
+        except InputError as exc:
+            hint = "" if args.to is not None else "; give --to ANGLE or --sequence FILE"
+            raise InputError(exc.message + hint, where=str(args.pattern)) from None
+        stages = [Stage(targets, args.steps, "all")]
     return pattern, system, stages
 
 

@@ -255,6 +255,9 @@ def test_animation_and_option_errors_come_before_the_solve(tmp_path, capsys):
     seq.write_text(json.dumps({"stages": [{"hinges": {"H1": "30 deg"}}]}))
     code, _, err = kfea([*argv, "--sequence", seq], capsys)
     assert code == 2 and "not both" in err
+    code, _, err = kfea([strip, *argv[3:]], capsys)  # neither: the FOLD file has no angles
+    assert code == 2 and "strip.fold: no fold hinge has a target angle" in err
+    assert "give --to ANGLE or --sequence FILE" in err
 
 
 def test_a_fold_that_locks_stops_at_the_last_valid_frame_and_exits_1(generated, tmp_path, capsys):
