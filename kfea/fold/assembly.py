@@ -39,7 +39,21 @@ log = logging.getLogger(__name__)
 
 @dataclass
 class State:
-    """Energies, forces and tangent at one configuration."""
+    """Energies, forces and tangent at one configuration.
+
+    Attributes
+    ----------
+    energy
+        ``stretching_J``, ``folding_J``, ``bending_J``.
+    force, stiffness
+        Internal force (3N,) and the tangent (CSR on the pattern asked for, or ``None``).
+    theta, moment
+        (H,) dihedral angles and moments ``dΨ/dθ`` in the model's hinge order.
+    bar_strain, bar_force
+        (B,) Green strains and axial forces ``N = S A ℓ/L`` (signed as the strain).
+    force_scale
+        Norm of all element forces (a scale for the residual).
+    """
 
     energy: dict[str, float]
     force: np.ndarray
@@ -93,7 +107,7 @@ class FoldSystem:
         self._fold = np.flatnonzero(model.hinge_kind == FOLD)
         self._bend = np.flatnonzero(model.hinge_kind == BEND)
         self._pattern: BlockScatter | None = None
-        #: per pattern: its scatter matrices for :meth:`_tangent` (False: use its own product)
+        #: per pattern: its signed summation matrices for :meth:`_tangent` (False: its data())
         self._scatters: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
         self._blocks: np.ndarray | None = None  # work array of the hinge tangent blocks
         self._lock = threading.Lock()
@@ -145,7 +159,7 @@ class FoldSystem:
                 scatter = self._scatters[pattern] = _fused_scatter(pattern, len(self.rest_length))
         except TypeError:  # a pattern that cannot be weakly referenced: its own product
             scatter = False
-        if scatter is False:  # a pattern without per-group scatter matrices: its own product
+        if scatter is False:  # a pattern without summation matrices: its own product
             blocks = [bar_tangent_blocks(k_bar), hinge_tangent_blocks(d, mom, kt)]
             return pattern.matrix(pattern.data(blocks))
         bars, hinges = scatter
@@ -230,27 +244,23 @@ def _dot(a: np.ndarray, b: np.ndarray) -> float:
 
 
 def _fused_scatter(pattern: BlockScatter, n_bars: int):
-    """The pattern's bar and hinge scatter matrices, the bar one taking the blocks ``D``
-    (3, 3, B) once — its blocks ``pp, qq, pq = D, D, −D`` folded into the signs of one
-    (nnz, 9B) matrix of the same rows — and the hinge one negating the blocks
-    :data:`~kfea.fold.blocks.NEGATED`; ``False`` if the pattern does not hold the two
-    per-group sparse matrices (its :meth:`~BlockScatter.data` is then used)."""
+    """The pattern's bar and hinge :attr:`~kfea.fold.sparsity.BlockScatter.summation`
+    matrices, the bar one taking the blocks ``D`` (3, 3, B) once — its blocks
+    ``pp, qq, pq = D, D, −D`` folded into the signs of one (nnz, 9B) matrix of the same rows —
+    and the hinge one negating the blocks :data:`~kfea.fold.blocks.NEGATED`; ``False`` for a
+    pattern without the two summation matrices (its :meth:`~BlockScatter.data` is then used)."""
     from scipy import sparse
 
-    groups = getattr(pattern, "_scatter", None)
-    if not (
-        isinstance(groups, list)
-        and len(groups) == 2
-        and all(sparse.isspmatrix_csr(g) or isinstance(g, sparse.csr_array) for g in groups)
-        and groups[0].shape[1] == 27 * n_bars
-    ):
+    groups = getattr(pattern, "summation", None)
+    if groups is None or len(groups) != 2 or groups[0].shape[1] != 27 * n_bars:
         return False
-    bars, hinges = groups
+    bars, hinges = (sparse.csr_matrix(g) for g in groups)
     sign = np.where(bars.indices >= 18 * n_bars, -1.0, 1.0)  # block pq: −D
     folded = sparse.csr_matrix(
         (sign * bars.data, bars.indices % (9 * n_bars), bars.indptr),
         shape=(bars.shape[0], 9 * n_bars),
-    )  # a row is one matrix entry, which a bar reaches through one of its blocks at most
+    )  # a bar reaches a matrix entry (a row) through one of its blocks (p ≠ q; a repeated
+    # column of a degenerate bar (p, p) is summed by the product all the same)
     negated = np.isin(hinges.indices // (hinges.shape[1] // 10), NEGATED)
     signed = sparse.csr_matrix(
         (np.where(negated, -hinges.data, hinges.data), hinges.indices, hinges.indptr),

@@ -34,7 +34,8 @@ class NodeBlocks:
     Attributes
     ----------
     indptr, indices
-        The CSR pattern of the (3N, 3N) matrix (sorted column indices, int32).
+        The CSR pattern of the (3N, 3N) matrix (sorted column indices; ``indices`` int32,
+        ``indptr`` int64).
     block_of
         Per group, (E, n, n) block index of each element's node pair ``(a, b)``.
     first, stride
@@ -128,9 +129,18 @@ class BlockScatter:
     Attributes
     ----------
     indptr, indices
-        The pattern; rows and columns are the free DOFs in order when ``free`` is given.
+        The pattern (int32); rows and columns are the free DOFs in order when ``free`` is
+        given.
+    nnz, shape
+        Number of stored entries and the matrix shape.
     diagonal
         Data positions of the diagonal entries.
+    summation
+        Per element group, the sparse (nnz, 9 P E) 0/1 CSR matrix adding the group's blocks,
+        raveled in their (P, 3, 3, E) layout, to their data positions (each row lists its
+        values in value order): :meth:`data` is ``Σ_g summation[g] @ blocks[g].ravel()``. An
+        assembly may fold signs or repeated blocks into a copy of it
+        (:class:`kfea.fold.assembly.FoldSystem`).
     """
 
     def __init__(self, n_nodes: int, groups, free: np.ndarray | None = None) -> None:
@@ -152,7 +162,7 @@ class BlockScatter:
         self.shape = (n_dof if free is None else len(free),) * 2
         self.indptr, self.indices = indptr.astype(np.int32), indices
         self.diagonal = np.flatnonzero(rows == indices)
-        self._scatter = []  # per group: sparse (nnz, values) matrix summing values into data
+        self.summation = []
         for (_, pairs), blk in zip(groups, pattern.block_of, strict=True):
             a, b = np.array(pairs).T
             direct = pattern.slots(blk[:, a, b].T)  # (P, 3, 3, E): entry (3P+α, 3Q+β)
@@ -164,12 +174,12 @@ class BlockScatter:
                 flat = np.stack([direct.ravel(), mirror.ravel()], axis=1).ravel()
             else:  # one triangle: the one of the two entries that is kept
                 flat = np.where(direct < self.nnz, direct, mirror).ravel()
-            self._scatter.append(_summation(flat, direct.size, self.nnz))
+            self.summation.append(_summation(flat, direct.size, self.nnz))
 
     def data(self, blocks) -> np.ndarray:
         """The matrix entries (nnz,) from each group's (P, 3, 3, E) blocks."""
-        out = self._scatter[0] @ blocks[0].reshape(-1)
-        for values, scatter in zip(blocks[1:], self._scatter[1:], strict=True):
+        out = self.summation[0] @ blocks[0].reshape(-1)
+        for values, scatter in zip(blocks[1:], self.summation[1:], strict=True):
             out += scatter @ values.reshape(-1)
         return out
 
