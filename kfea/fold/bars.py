@@ -77,12 +77,13 @@ def bar_terms(
 
     Returns the energy ``A L W`` (B,), the Green strain ``E`` (B,), the internal force
     ``f = S A/L d`` (3, B) on each bar's second node (its first node takes ``−f``) and, if
-    ``tangent``, the block ``D = E_t A/L³ d dᵀ + N/L I`` (3, 3, B) of the bar's 6 × 6 tangent
-    ``[[D, −D], [−D, D]]`` (reference sheet §5; ``None`` otherwise), written into ``out`` if
-    given. (3, B) layout: see :mod:`kfea.fold.blocks`. ``axial_force``: axial forces ``N`` (B,)
-    for the geometric term ``N/ℓ I`` instead of the bars' own ``S A/L`` (the same when they are
-    the bars' own forces; :meth:`kfea.fold.solvers.Newton.solve` passes those of the last
-    converged state at a predicted point).
+    ``tangent``, the block ``D = E_t A/L³ d dᵀ + (S A/L) I`` (3, 3, B) of the bar's 6 × 6
+    tangent ``[[D, −D], [−D, D]]`` (reference sheet §5; ``None`` otherwise), written into
+    ``out`` if given. (3, B) layout: see :mod:`kfea.fold.blocks`. The geometric term is
+    ``S A/L = N/ℓ`` with the axial force ``N = S A ℓ/L`` (``State.bar_force``) and the current
+    length ``ℓ = |d|``; ``axial_force``: forces ``N`` (B,) whose ``N/ℓ`` replace the bars' own
+    (:meth:`kfea.fold.solvers.Newton.solve` passes those of the last converged state at a
+    predicted point).
     """
     L = rest_length
     e = 0.5 * (dot_t(d, d) / L**2 - 1.0)
@@ -111,7 +112,7 @@ def bar_response(
     """Energy (B,), internal force (B, 6) and tangent block (B, 3, 3) of each bar.
 
     The bar's 6 × 6 tangent is ``[[D, −D], [−D, D]]`` with the returned block
-    ``D = E_t A/L³ d dᵀ + N/L I`` (``d`` the current bar vector; reference sheet §5); the
+    ``D = E_t A/L³ d dᵀ + (S A/L) I`` (``d`` the current bar vector; reference sheet §5); the
     (B, 3, 3) array is a view of a (3, 3, B) one (:mod:`kfea.fold.blocks` layout).
 
     Parameters
