@@ -16,8 +16,11 @@ most steps skip the tree and the adjacency filter (100 × 100 Miura sheet folded
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from kfea.errors import InputError
 from kfea.fold.geometry import cross3
 
 
@@ -51,6 +54,11 @@ def intersecting_pairs(x: np.ndarray, triangles: np.ndarray, *, tol: float = 1e-
         (T, 3) node indices.
     tol
         Relative tolerance (fraction of the triangle size) below which a touch is not a crossing.
+
+    Raises
+    ------
+    InputError
+        A triangle corner's coordinates are NaN or infinite.
     """
     corners = Corners(x, triangles)
     radius = 2.0 * corners.reach * (1 + 1e-9)
@@ -78,6 +86,11 @@ class Corners:
         (3, T) centroids and bounding boxes.
     reach
         The largest centroid-to-corner distance ``R``.
+
+    Raises
+    ------
+    InputError
+        A corner's coordinates are NaN or infinite.
     """
 
     def __init__(self, x: np.ndarray, triangles: np.ndarray) -> None:
@@ -86,11 +99,16 @@ class Corners:
         self.centre = (p0 + p1 + p2) / 3
         self.lo = np.minimum(np.minimum(p0, p1), p2)
         self.hi = np.maximum(np.maximum(p0, p1), p2)
-        far = 0.0
-        for p in (p0, p1, p2):
-            d = p - self.centre
-            far = max(far, float(np.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])))
-        self.reach = float(np.sqrt(far))
+        far = []  # per corner: the largest squared distance to the centroid
+        with np.errstate(invalid="ignore", over="ignore"):  # inf − inf: NaN, reported below
+            for p in (p0, p1, p2):
+                d = p - self.centre
+                far.append(float(np.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], initial=0.0)))
+        if not math.isfinite(sum(far)):  # NaN or infinity at a corner (np.max propagates NaN)
+            bad = np.flatnonzero(~np.isfinite(self.points).all(axis=(0, 1)))
+            what = f"triangle {bad[0]} has NaN or infinite corner coordinates" if len(bad) else ""
+            raise InputError(what or "corner coordinates too large", where="intersection check")
+        self.reach = float(np.sqrt(max(far)))
 
     def crossing(self, pairs: np.ndarray, tol: float) -> np.ndarray:
         """The candidate ``pairs`` (P, 2) whose triangles cross, sorted."""
@@ -131,7 +149,7 @@ class AffineDrift:
         at = self._inverse @ (self.x0.T @ y + self.ridge * np.eye(3))  # Aᵀ
         r = y - self.x0 @ at
         if not np.all(np.isfinite(at)):
-            return 0.0, np.inf  # no bound (NaN coordinates): a rebuild says what is wrong
+            return 0.0, np.inf  # no bound (NaN coordinates): rebuild, where Corners says why
         sigma = float(np.linalg.svd(at, compute_uv=False).min())
         return sigma, float(np.sqrt(np.max(np.einsum("ij,ij->i", r, r))))
 
@@ -154,6 +172,13 @@ class IntersectionCheck:
         (T, 3) node indices.
     margin
         Extra radius, as a fraction of ``R`` (default 0.5).
+    tol
+        Relative tolerance of a touch, as in :func:`intersecting_pairs`.
+
+    Attributes
+    ----------
+    rebuilds
+        How many times the candidate list was built.
     """
 
     def __init__(self, triangles: np.ndarray, *, margin: float = 0.5, tol: float = 1e-9):
