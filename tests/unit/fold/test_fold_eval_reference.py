@@ -7,8 +7,9 @@ The reference builds every element matrix densely, one route independent of
 printed there, not from translation invariance) with ``K_h = k_t ∇θ∇θᵀ + M ∇²θ``; bars from
 the §5 form ``K_b = (E_t A/L)[BᵀB + (D_u B + (D_u B)ᵀ)/L + D_u D_uᵀ/L²] + (N/L)[[I, −I], [−I, I]]``
 in the displacements ``u = x − X``. Both are summed with ``np.add.at``. Tolerances: 1e-11
-relative for the force and tangent (round-off of sums of large, cancelling terms), 1e-6 for
-central differences (step 1e-7 of a 1 cm sheet).
+relative for the force and tangent (round-off of sums of large, cancelling terms), 1e-8 for
+central differences (step 1e-7 of a 1 cm sheet; measured 1.1e-10 to 1.8e-10 for the tangent,
+7.9e-11 to 1.3e-9 for the force).
 """
 
 import numpy as np
@@ -194,7 +195,7 @@ def test_tangent_is_the_derivative_of_the_force(folded):
         xm[a] -= eps
         fp, fm = (system.evaluate(y.reshape(-1, 3), theta0, tangent=False).force for y in (xp, xm))
         fd[:, a] = (fp - fm) / (2 * eps)
-    assert np.abs(fd - K).max() <= 1e-6 * np.abs(K).max()
+    assert np.abs(fd - K).max() <= 1e-8 * np.abs(K).max()
     assert np.abs(K - K.T).max() <= 1e-13 * np.abs(K).max()
 
 
@@ -211,7 +212,7 @@ def test_force_is_the_derivative_of_the_energy(folded):
             y[a] += s * eps
             e.append(sum(system.evaluate(y.reshape(-1, 3), theta0, tangent=False).energy.values()))
         fd[a] = (e[0] - e[1]) / (2 * eps)
-    assert np.abs(fd - force).max() <= 1e-6 * np.abs(force).max()
+    assert np.abs(fd - force).max() <= 1e-8 * np.abs(force).max()
 
 
 class _PublicOnly:

@@ -48,7 +48,7 @@ def test_own_bar_forces_give_the_tangent_itself():
     state = system.evaluate(x, theta0)
     same = system.evaluate(x, theta0, bar_force=state.bar_force)
     K, K2 = state.stiffness.toarray(), same.stiffness.toarray()
-    assert np.abs(K2 - K).max() <= 1e-12 * np.abs(K).max()
+    assert np.abs(K2 - K).max() <= 1e-15 * np.abs(K).max()  # measured 4e-17: N/ℓ = S A/L
     np.testing.assert_array_equal(same.force, state.force)  # the residual is untouched
 
 
@@ -69,7 +69,8 @@ def test_bar_force_replaces_only_the_geometric_stiffness():
     np.add.at(laplacian, (p, q), -w)
     np.add.at(laplacian, (q, p), -w)
     expected = np.kron(laplacian, np.eye(3))
-    assert np.abs(K_n - K_0 - expected).max() <= 1e-9 * np.abs(expected).max()
+    # round-off of K (measured 2e-16 of its largest entry, 4e-13 of the bars' N/ℓ terms)
+    assert np.abs(K_n - K_0 - expected).max() <= 1e-14 * np.abs(K_0).max()
 
 
 def test_miura_fold_needs_about_one_factorisation_per_step():
