@@ -32,7 +32,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "pattern", metavar="PATTERN_FILE", help="pattern file (.kfea.json, .fold, .svg, ...)"
     )
     p.add_argument(
-        "--to", type=quantity("angle"), help="fold angle of every M/V fold (e.g. '90 deg')"
+        "--to",
+        type=quantity("angle"),
+        help="fold angle of every M/V fold (e.g. '90 deg'); folds with their own angle in the "
+        "pattern (FOLD edges_foldAngle) keep it",
     )
     p.add_argument(
         "--sequence", type=Path, help="JSON fold sequence: {'stages': [{'hinges': {...}}]}"
@@ -213,8 +216,22 @@ def build(args: argparse.Namespace):
         except InputError as exc:
             hint = "" if args.to is not None else "; give --to ANGLE or --sequence FILE"
             raise InputError(exc.message + hint, where=str(args.pattern)) from None
+        own = sorted({model.group_names[model.hinge_group[e]] for e in _own_angle(model)})
+        if args.to is not None and own:
+            info(
+                f"kfea fold: {len(own)} fold(s) keep the pattern's own fold angle, not --to: "
+                + ", ".join(own[:5])
+                + (" ..." if len(own) > 5 else "")
+            )
         stages = [Stage(targets, args.steps, "all")]
     return pattern, system, stages
+
+
+def _own_angle(model):
+    """Fold elements whose pattern hinge carries its own target fold angle."""
+    import numpy as np
+
+    return model.folds[np.isfinite(model.fold_target[model.folds])]
 
 
 def run(args: argparse.Namespace) -> int:

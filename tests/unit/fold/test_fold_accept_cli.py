@@ -285,3 +285,19 @@ def test_a_fold_that_locks_stops_at_the_last_valid_frame_and_exits_1(generated, 
     assert abs(rho["Z0_1"]) > math.radians(150)  # well into the fold when it locked
     straight = 2 * math.atan(math.cos(math.radians(60)) * math.tan(abs(rho["Z0_1"]) / 2))
     assert abs(rho["S1_0"]) == pytest.approx(straight, abs=math.radians(0.5))
+
+
+def test_fold_angles_of_a_fold_file_are_its_targets(tmp_path, capsys):
+    """edges_foldAngle of the FOLD file (degrees, + valley) are the targets: V 60°, M −45°
+    reached on the rigid strip without --to; with --to they are kept, and stderr says so."""
+    data = json.loads(strip_fold(tmp_path / "a.fold", letters=("V", "M")).read_text())
+    data["edges_foldAngle"] = [0] * 8 + [60, -45]
+    path = tmp_path / "a.fold"
+    path.write_text(json.dumps(data))
+    for extra in ([], ["--to", "90deg"]):
+        argv = [path, *extra, "--steps", "4", "--thickness", "0.2 mm", *ANALYTIC]
+        code, doc, err = kfea(argv, capsys)
+        assert code == 0 and doc["completed"]
+        got = {k: math.degrees(v) for k, v in doc["fold_angle_rad"].items()}
+        assert got == pytest.approx({"H1": 60.0, "H2": -45.0}, abs=1e-6)
+        assert ("keep the pattern's own fold angle" in err) == bool(extra)
