@@ -301,3 +301,27 @@ def test_fold_angles_of_a_fold_file_are_its_targets(tmp_path, capsys):
         got = {k: math.degrees(v) for k, v in doc["fold_angle_rad"].items()}
         assert got == pytest.approx({"H1": 60.0, "H2": -45.0}, abs=1e-6)
         assert ("keep the pattern's own fold angle" in err) == bool(extra)
+
+
+@pytest.mark.parametrize(("width", "material"), [("5 mm", "kapton_hn"), ("15 mm", "mylar_pet")])
+def test_library_hinge_law_per_fold_geometry_and_material(width, material, tmp_path, capsys):
+    """A generated single valley fold (two rigid panels) held at 60° by the actuator: the
+    moment is the shipped hinge library's M(60°) for that fold's length and material with a
+    1 mm gap and 0.1 mm sheet (kfea.rules.query_hinge; the fold sits at its rest angle)."""
+    from kfea.fold.hinges import TableHinge
+    from kfea.rules import query_hinge, read_hinges
+
+    src = tmp_path / "single.kfea.json"
+    gen = ["pattern", "generate", "single_fold", "--width", width, "--length", "10 mm"]
+    gen += ["--assignment", "V", "--thickness", "0.1 mm", "--material", material, "-o", src]
+    assert main([str(a) for a in gen]) == 0
+    capsys.readouterr()
+    argv = [src, "--to", "60deg", "--steps", "3", "--hinges", "library", "--length-scale", "1 mm"]
+    code, doc, err = kfea([*argv, "--json"], capsys)
+    assert code == 0 and doc["completed"], err
+    (name,) = doc["fold_angle_rad"]
+    assert doc["fold_angle_rad"][name] == pytest.approx(math.pi / 3, abs=1e-9)
+    w = float(width.split()[0]) * 1e-3
+    found = query_hinge(read_hinges()[0], width=w, length=1e-3, thickness=1e-4, material=material)
+    _, m, _ = TableHinge.from_json(found["table"]).response(np.array([math.pi / 3]), np.ones(1))
+    assert doc["actuation_moment_N_m"][name] == pytest.approx(m[0], rel=1e-6)
