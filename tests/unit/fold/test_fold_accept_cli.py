@@ -154,6 +154,10 @@ def test_issue_command_line_on_a_generated_fold_file(generated, capsys):
     for name, m in doc["actuation_moment_N_m"].items():
         assert abs(m) == pytest.approx(K * math.pi / 2, rel=1e-9), name
         assert doc["actuation_moment_per_length_N"][name] == pytest.approx(m / W, rel=1e-9)
+    # the folding energy of the linear law at the reached angles: Σ ½ K (ρ − ρ₀)²
+    rho, rest = doc["fold_angle_rad"], doc["rest_fold_angle_rad"]
+    folding = sum(0.5 * K * (rho[n] - rest[n]) ** 2 for n in rho)
+    assert folding > 1e-7 and doc["energy_J"]["folding_J"] == pytest.approx(folding, rel=1e-9)
 
 
 def test_sequence_file_folds_one_fold_after_the_other(tmp_path, capsys):
