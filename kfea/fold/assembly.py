@@ -106,16 +106,31 @@ class FoldSystem:
         self._gather = _force_gather(self.bar_dofs, hinge_dofs, self.n_dof)
         self._fold = np.flatnonzero(model.hinge_kind == FOLD)
         self._bend = np.flatnonzero(model.hinge_kind == BEND)
-        self._pattern: BlockScatter | None = None
-        #: per pattern: its signed summation matrices for :meth:`_tangent` (False: its data())
-        self._scatters: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-        self._blocks: np.ndarray | None = None  # work array of the hinge tangent blocks
-        self._lock = threading.Lock()
+        self._keep_work()
         self.theta_flat = dihedral_angle(model.nodes, model.hinges)
         #: force scale of the fold hinges (N): their moments at 1 rad over their axis lengths
         fold = model.hinge_kind == FOLD
         scale = np.maximum(self.lock_scale, self.hinge_scale)[fold] / model.hinge_length[fold]
         self.force_unit = float(np.sqrt(np.sum(scale**2)))
+
+    def _keep_work(self) -> None:
+        """The caches and work arrays of :meth:`_tangent`, empty (filled on first use)."""
+        self._pattern: BlockScatter | None = None  # the default (whole-matrix) pattern
+        #: per pattern: its signed summation matrices for :meth:`_tangent` (False: its data())
+        self._scatters: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+        self._blocks: np.ndarray | None = None  # work array of the hinge tangent blocks
+        self._lock = threading.Lock()  # guards _blocks: systems may be evaluated by threads
+
+    def __getstate__(self) -> dict:
+        """Pickled (and deep-copied) without the caches, work arrays and lock."""
+        state = self.__dict__.copy()
+        for name in ("_pattern", "_scatters", "_blocks", "_lock"):
+            del state[name]
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._keep_work()
 
     def allow_rest(self, theta0: np.ndarray) -> None:
         """Widen the angle limits of elements whose rest angle lies in the lock zone

@@ -1,7 +1,8 @@
 """The public summation matrices of the tangent pattern (kfea.fold.sparsity.BlockScatter
 ``summation``) and the evaluation's use of them (kfea.fold.assembly.FoldSystem): the
 evaluation folds the bar blocks and signs into copies of these matrices, so a pattern that
-exposes only ``summation`` and ``matrix`` (no ``data``) gives the same tangent, bit for bit."""
+exposes only ``summation`` and ``matrix`` (no ``data``) gives the same tangent, bit for bit.
+The system's kept work arrays do not stop it from being pickled or deep-copied."""
 
 import math
 
@@ -60,3 +61,21 @@ def test_evaluation_reads_the_public_summation_matrices(sheet):
     assert np.array_equal(got.indptr, expected.indptr)
     assert np.array_equal(got.indices, expected.indices)
     assert np.array_equal(got.data, expected.data)
+
+
+def test_a_system_pickles_and_deep_copies_without_its_work_arrays(sheet):
+    """A FoldSystem goes to worker processes (pickle) and is deep-copied: its kept work array,
+    lock and scatter caches are left behind and rebuilt, and the copy evaluates the same."""
+    import copy
+    import pickle
+
+    system, x, theta0, free = sheet
+    pattern = system.tangent_pattern(free)
+    expected = system.evaluate(x, theta0, pattern=pattern)  # the caches are filled
+    for other in (pickle.loads(pickle.dumps(system)), copy.deepcopy(system)):
+        assert other._blocks is None and other._lock is not system._lock
+        got = other.evaluate(x, theta0, pattern=other.tangent_pattern(free))
+        assert np.array_equal(got.force, expected.force)
+        assert np.array_equal(got.stiffness.data, expected.stiffness.data)
+        full = other.evaluate(x, theta0).stiffness
+        assert np.array_equal(full.data, system.evaluate(x, theta0).stiffness.data)
