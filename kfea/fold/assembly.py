@@ -78,6 +78,13 @@ class FoldSystem:
         The geometry and topology.
     stiffness
         Bar and hinge stiffness choices.
+
+    Notes
+    -----
+    Inside, the hinge elements go in the order of their nodes (:meth:`tangent_pattern` builds
+    its patterns so); every array :meth:`evaluate` returns is in the model's order. The work
+    array of the hinge tangent blocks is kept between evaluations, under a lock, so threads
+    may evaluate one system at once; pickling leaves it and the caches out.
     """
 
     def __init__(self, model: BarHingeModel, stiffness: Stiffness) -> None:

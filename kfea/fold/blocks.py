@@ -7,10 +7,12 @@ long contiguous element axis instead of numpy's slow inner loops over axes of le
 Hessian of 29,800 hinges: 0.10 s in (H, 3, 3) layout, 0.02 s in this one).
 :class:`~kfea.fold.sparsity.BlockScatter` assembles them.
 
-Every block of a hinge tangent is a short sum of outer products ``u ⊗ v`` of (3, H) vectors;
-each is formed in one ``einsum`` over the sum (:func:`outer_sum`), with the moment and the
-tangent ``k_t`` folded into the vectors' (H,) coefficients rather than multiplied into the
-(10, 3, 3, H) blocks.
+The blocks ``K_ii, K_ll, K_ki, K_kl, K_jk`` of a hinge tangent are short sums of outer
+products ``u ⊗ v`` of (3, H) vectors, each formed in one ``einsum`` over the sum
+(:func:`outer_sum`), with the moment and the tangent ``k_t`` folded into the vectors' (H,)
+coefficients rather than multiplied into the (10, 3, 3, H) blocks; ``K_il`` is one outer
+product and the other four follow from the zero block-row sums. The hinges go
+:data:`CHUNK` at a time.
 """
 
 from __future__ import annotations
