@@ -17,10 +17,12 @@ over the sizes with at least 400 panels; ``target`` compares the 10,000-panel, 5
 Panel bending is linear here (``--bend-law superlinear`` for kfea's default): the panels of a
 rigid fold stay flat, where the super-linear law's tangent is its floor ``0.001 L₀ k`` (energy
 ``∝ |Δθ|^{7/3}`` has zero curvature at rest), so every panel is a nearly singular mode of the
-Newton tangent; at 10,000 panels that cost 6–10 factorisations per step instead of 3–4.
+Newton tangent; at 10,000 panels that costs 77 factorisations and 173 solves for the 50 steps
+instead of 57 and 125 (11.4 s wall instead of 8 s, measured 2026-12-14).
 
 Each size runs with every Newton linear solver of ``--solver`` (default ``auto``; ``superlu``:
-SuperLU in symmetric mode on the nested-dissection order; ``pardiso``: MKL PARDISO through the
+SuperLU in symmetric mode on the nested-dissection order; ``multifrontal``: kfea's multifrontal
+LDLᵀ, the choice of ``auto`` without ``pypardiso``; ``pardiso``: MKL PARDISO through the
 optional ``pypardiso`` with ``--pardiso-threads`` threads, default 2, Cholesky first and LDLᵀ
 for indefinite tangents; :class:`kfea.fold.linalg.TangentFactorizer`). The JSON's
 ``by_solver`` holds the growth exponents and the target line of each; ``growth_exponent(_cpu)``

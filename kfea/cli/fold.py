@@ -67,7 +67,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--triangulation", choices=("N4B5", "N5B8"), default="N4B5", help="[N4B5]")
     p.add_argument("--bar-law", choices=("linear", "ogden"), default="linear", help="[linear]")
-    p.add_argument("--support", metavar="PANEL", help="panel held against rigid motion [first]")
+    p.add_argument(
+        "--support",
+        metavar="PANEL",
+        help="panel held against rigid motion [the panel nearest the middle of the sheet]",
+    )
     p.add_argument(
         "--no-intersection-check", action="store_true", help="skip the penetration check"
     )
@@ -240,7 +244,7 @@ def run(args: argparse.Namespace) -> int:
     from kfea.cli.common import Progress
     from kfea.errors import InputError
     from kfea.fold import NewtonOptions, fold
-    from kfea.fold.solvers import support_dofs
+    from kfea.fold.solvers import central_panel, support_dofs
 
     if not 0 < args.rtol < 1:
         raise InputError(f"--rtol must be in (0, 1), got {args.rtol}")
@@ -253,7 +257,7 @@ def run(args: argparse.Namespace) -> int:
     result = fold(
         system,
         stages,
-        fixed=support_dofs(system.model, args.support),
+        fixed=support_dofs(system.model, args.support or central_panel(system.model)),
         check_intersections=not args.no_intersection_check,
         options=NewtonOptions(rtol=args.rtol),
         progress=Progress("fold"),

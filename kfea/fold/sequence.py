@@ -23,7 +23,7 @@ from kfea.fold.assembly import FoldSystem, State
 from kfea.fold.intersect import IntersectionCheck
 from kfea.fold.model import FOLD, BarHingeModel
 from kfea.fold.results import FoldResult, Frame
-from kfea.fold.solvers import Newton, NewtonOptions, support_dofs
+from kfea.fold.solvers import Newton, NewtonOptions, central_panel, support_dofs
 
 log = logging.getLogger(__name__)
 
@@ -237,7 +237,10 @@ def fold(
         A fold sequence, or one mapping hinge id → target signed fold angle ``ρ`` (rad) folded
         all at once in ``steps`` steps.
     fixed
-        Supported DOFs (default :func:`~kfea.fold.solvers.support_dofs`).
+        Supported DOFs (default: :func:`~kfea.fold.solvers.support_dofs` of the panel nearest
+        the middle of the sheet, :func:`~kfea.fold.solvers.central_panel`: a 40 × 40 Miura
+        sheet folded to 40° by the CLI's defaults took 243 factorisations held at its first
+        panel, 104 held at its central one).
     check_intersections
         Stop at the first frame where non-adjacent panels cross.
     progress
@@ -257,7 +260,7 @@ def fold(
         for name, rho in st.targets.items():
             theta_end[groups[name]] = np.pi - rho
     system.allow_rest(theta_end)
-    fixed = support_dofs(m) if fixed is None else fixed
+    fixed = support_dofs(m, central_panel(m)) if fixed is None else fixed
     newton = Newton(system, fixed, options)
     checker = IntersectionCheck(m.triangles) if check_intersections else None
     x = m.nodes.copy()
