@@ -145,11 +145,12 @@ class AffineDrift:
 
     def __call__(self, x: np.ndarray) -> tuple[float, float]:
         """``(σ, ρ)`` of ``x`` (N, 3)."""
-        y = x - x.mean(axis=0)
-        at = self._inverse @ (self.x0.T @ y + self.ridge * np.eye(3))  # Aᵀ
-        r = y - self.x0 @ at
+        with np.errstate(invalid="ignore"):  # non-finite x: inf − inf is NaN, no bound below
+            y = x - x.mean(axis=0)
+            at = self._inverse @ (self.x0.T @ y + self.ridge * np.eye(3))  # Aᵀ
         if not np.all(np.isfinite(at)):
             return 0.0, np.inf  # no bound (NaN coordinates): rebuild, where Corners says why
+        r = y - self.x0 @ at
         sigma = float(np.linalg.svd(at, compute_uv=False).min())
         return sigma, float(np.sqrt(np.max(np.einsum("ij,ij->i", r, r))))
 
@@ -187,6 +188,11 @@ class IntersectionCheck:
         self.tol = tol
         self.rebuilds = 0
         self._built: tuple[AffineDrift, float, np.ndarray] | None = None
+
+    def drift(self, x: np.ndarray) -> tuple[float, float] | None:
+        """``(σ, ρ)`` of ``x`` (N, 3) against the coordinates of the last build
+        (:class:`AffineDrift`); ``None`` before the first."""
+        return None if self._built is None else self._built[0](x)
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         """(P, 2) crossing triangle pairs at coordinates ``x``, sorted."""

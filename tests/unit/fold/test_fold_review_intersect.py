@@ -27,7 +27,9 @@ def test_non_finite_corner_is_an_input_error_naming_the_triangle(bad):
     with pytest.raises(InputError, match=f"triangle {first} has NaN or infinite"):
         intersecting_pairs(x, tri)
     check = IntersectionCheck(tri)
+    assert check.drift(x) is None  # nothing built yet
     assert len(check(_sheet()[0])) == 0 and check.rebuilds == 1
+    assert check.drift(x) == (0.0, np.inf)  # no affine bound: a rebuild, which reports
     with pytest.raises(InputError, match=f"triangle {first} has NaN or infinite"):
         check(x)
 

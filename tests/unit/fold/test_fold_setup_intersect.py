@@ -72,7 +72,7 @@ def test_a_large_move_of_one_part_rebuilds_the_list():
     x = x0.copy()
     x[15:18, 0] = x0[18, 0] - 0.05  # fin 5 next to fin 6 ...
     x[17, 0] = x0[18, 0] + 0.15  # ... with its tip through it
-    sigma, rho = check._built[0](x)
+    sigma, rho = check.drift(x)
     assert sigma > 0.9 and rho > 0.5
     hits = check(x)
     assert check.rebuilds == 2 and hits.tolist() == every_crossing(x, tri).tolist() == [[5, 6]]
@@ -87,7 +87,7 @@ def test_a_sheet_squashed_as_a_whole_rebuilds_the_list():
     assert len(check(x0)) == 0
     x = x0 * [0.025, 1.0, 1.0]  # spacing 0.05
     x[17, 0] += 0.15  # the tip of fin 5 through fin 6
-    sigma, rho = check._built[0](x)
+    sigma, rho = check.drift(x)
     assert sigma < 0.05 and rho < 0.25 * 2 / 3
     hits = check(x)
     assert check.rebuilds == 2 and hits.tolist() == every_crossing(x, tri).tolist() == [[5, 6]]
