@@ -36,6 +36,11 @@ def has_pardiso() -> bool:
     return importlib.util.find_spec("pypardiso") is not None
 
 
+#: the attributes of ``pypardiso.PyPardisoSolver`` (0.4.x) that :meth:`PardisoFactorizer._call`
+#: passes to MKL itself
+_PYPARDISO_INTERNALS = ("_mkl_pardiso", "_pt_type", "pt", "perm", "iparm", "msglvl", "mtype")
+
+
 class PardisoFactorizer:
     """MKL PARDISO through ``pypardiso``, real symmetric indefinite (``mtype = -2``: LDLᵀ with
     Bunch–Kaufman pivoting, METIS ordering, small pivots perturbed and iterative refinement).
@@ -85,7 +90,9 @@ class PardisoFactorizer:
         self.threads = int(mkl.MKL_Domain_Get_Max_Threads(ctypes.c_int(4)))  # 4: PARDISO domain
         self._upper = Triangle(upper=True)
         self._current = None  # the matrix of the factorisation PARDISO holds
-        self._indices = None  # (indptr, indices) of the last pattern and their 1-based copies
+        self._indices = None  # 1-based (ia, ja) of the last pattern
+        #: pypardiso's internals that :meth:`_call` uses (0.4.x); else its own ``_call_pardiso``
+        self._direct = all(hasattr(self._solver, a) for a in _PYPARDISO_INTERNALS)
         self._analysed: tuple[np.ndarray, np.ndarray] | None = None  # its (indptr, indices)
         self.analyses = 0
         self.factorizations = 0
@@ -99,19 +106,21 @@ class PardisoFactorizer:
             raise LinearSolveError(f"PARDISO failed in phase {phase}: {exc}") from None
 
     def _one_based(self, A: sparse.csr_matrix) -> tuple[np.ndarray, np.ndarray]:
-        """PARDISO's 1-based ``ia, ja`` of ``A``'s pattern, kept while ``A`` shares its index
-        arrays (``pypardiso`` copies both on every call: 2 × 1.1 M entries per solve of a
-        100 × 100 Miura sheet's tangent)."""
-        kept = self._indices
-        if kept is None or not (A.indptr is kept[0] and A.indices is kept[1]):
-            ia = A.indptr.astype(np.int32) + 1
-            ja = A.indices.astype(np.int32) + 1
-            kept = self._indices = (A.indptr, A.indices, ia, ja)
-        return kept[2], kept[3]
+        """PARDISO's 1-based ``ia, ja`` of ``A``: those :meth:`__call__` keeps for its pattern
+        while the pattern is unchanged (``pypardiso`` copies both on every call: 2 × 1.1 M
+        entries per factorisation and solve of a 100 × 100 Miura sheet's tangent)."""
+        kept = getattr(A, "one_based", None)
+        if kept is None:
+            kept = (A.indptr.astype(np.int32) + 1, A.indices.astype(np.int32) + 1)
+        return kept
 
     def _call(self, phase: int, A: sparse.csr_matrix, b: np.ndarray) -> np.ndarray:
-        """One PARDISO call (``pypardiso``'s ``_call_pardiso`` with the kept 1-based pattern)."""
+        """One PARDISO call: ``pypardiso``'s ``_call_pardiso`` with the kept 1-based pattern, or
+        ``_call_pardiso`` itself where this ``pypardiso`` lacks the attributes it uses."""
         solver = self._solver
+        if not self._direct:
+            solver.set_phase(phase)
+            return solver._call_pardiso(A, b)
         ia, ja = self._one_based(A)
         x = np.zeros_like(b)
         error = ctypes.c_int32(0)
@@ -166,8 +175,11 @@ class PardisoFactorizer:
     inertia = property(lambda self: (int(self._solver.iparm[21]), int(self._solver.iparm[22])))
 
     def __call__(self, K: sparse.spmatrix) -> Callable[[np.ndarray], np.ndarray]:
-        data, indices, indptr, _ = self._upper(sorted_csr(K))
+        data, indices, indptr, same = self._upper(sorted_csr(K))
         A = sparse.csr_matrix((data, indices, indptr), shape=K.shape)
+        if not same or self._indices is None:
+            self._indices = (indptr.astype(np.int32) + 1, indices.astype(np.int32) + 1)
+        A.one_based = self._indices  # PARDISO's ia, ja of this pattern (:meth:`_one_based`)
         self._factor(A)
 
         def solve(rhs: np.ndarray) -> np.ndarray:

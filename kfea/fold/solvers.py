@@ -12,7 +12,7 @@ cheaper than a new one (modified Newton). Load and displacement control paths ar
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -300,7 +300,8 @@ class Newton:
                 update <= opt.tol * self.size and r_norm <= np.sqrt(opt.rtol) * ref
             ):
                 self.history = history
-                return x, state, it - 1
+                # converged at the start: its tangent (if any) was built with ``bar_force``
+                return x, replace(state, stiffness=None), it - 1
             if self._solve is None:
                 state = self._factorize_at(state, x, theta0)
                 fresh = True

@@ -43,7 +43,7 @@ def _ccw_polygon(value: Any, name: str) -> np.ndarray:
     try:
         arr = np.array(value, dtype=float)
         pts = arr.tolist() if arr.ndim == 2 and arr.shape[1] == 2 else []
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         pts = []
     ok = len(pts) > 2 and all(math.isfinite(c) for p in pts for c in p)  # then np.allclose:
     if ok and all(abs(a - b) <= 1e-8 + 1e-5 * abs(b) for a, b in zip(pts[0], pts[-1], strict=True)):

@@ -16,7 +16,7 @@ def as_points(value: Any, *, name: str, closed_polygon: bool = False) -> np.ndar
     """
     try:
         arr = np.array(value, dtype=float)
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, OverflowError) as exc:
         raise PatternError(f"coordinates are not numbers ({exc})", where=name) from None
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise PatternError(f"expected (N, 2) coordinates, got shape {arr.shape}", where=name)

@@ -163,3 +163,13 @@ def test_zero_length_hinge_axis_is_decided_by_the_norm(length):
             Hinge("H", ("A", "B"), "fold", line)
     else:
         assert Hinge("H", ("A", "B"), "fold", line).axis_length > 1e-15
+
+
+@pytest.mark.parametrize("corner", [[10**400, 0], [float("nan"), 0], ["a", 0]])
+def test_corners_that_are_not_finite_numbers_are_a_pattern_error(corner):
+    """An integer too large for a float (an OverflowError in numpy), NaN or text: one
+    PatternError naming the panel, not a raw traceback."""
+    from kfea.errors import PatternError
+
+    with pytest.raises(PatternError, match="panel X"):
+        Panel("X", [[0, 0], corner, [0, 1]])

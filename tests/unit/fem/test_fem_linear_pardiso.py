@@ -148,3 +148,24 @@ def test_factor_memory_released_with_the_factorizer():
     del f
     gc.collect()
     assert released == [True]
+
+
+@needs_pardiso
+def test_direct_call_equals_pypardisos_own_and_keeps_the_one_based_pattern():
+    """The direct MKL call (kept 1-based indices) and pypardiso's ``_call_pardiso`` (the route
+    for a pypardiso without the internals it uses) give the same solution; the 1-based copies
+    are made once per pattern."""
+    from kfea.fem.pardiso import PardisoFactorizer
+
+    K, b = _indefinite()
+    direct, own = PardisoFactorizer(threads=1), PardisoFactorizer(threads=1)
+    own._direct = False
+    x = direct(K)(b)
+    assert np.array_equal(x, own(K)(b))
+    kept = direct._indices
+    direct(K)(2 * b)
+    assert direct._indices is kept  # same pattern: the 1-based copies are kept
+    K2 = K + sparse.eye(K.shape[0], k=3)  # a new pattern: new copies
+    direct(K2)(b)
+    assert direct._indices is not kept
+    assert np.allclose(K @ x, b, atol=1e-10 * np.abs(b).max())

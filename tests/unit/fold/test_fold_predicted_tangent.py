@@ -112,3 +112,18 @@ def test_miura_fold_needs_about_one_factorisation_per_step():
     d = np.sign(np.linalg.det(u @ vt))
     aligned = xc @ (u @ np.diag([1, 1, d]) @ vt)
     assert np.abs(aligned - ec).max() < 1e-6 * A
+
+
+def test_a_start_already_converged_returns_its_state_without_the_predicted_tangent():
+    """Newton.solve at an equilibrium returns after 0 solves; the state it returns carries no
+    tangent (it would be the one built with the given bar forces, not the state's own)."""
+    _, model, system = miura_system(2)
+    newton = fold_solvers.Newton(system, fold_solvers.support_dofs(model))
+    x, state, solves = newton.solve(
+        model.nodes,
+        system.theta_flat,
+        np.zeros(system.n_dof),
+        bar_force=np.full(len(model.bars), 5.0),
+    )
+    assert solves == 0 and state.stiffness is None
+    np.testing.assert_array_equal(x, model.nodes)
