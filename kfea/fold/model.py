@@ -20,7 +20,13 @@ import numpy as np
 
 from kfea.errors import PatternError
 from kfea.fold.connect import EdgeMap, corner_angles, fold_edges, panel_triangles
-from kfea.fold.topology import merge_points, on_cuts, resolve_nodes, split_points
+from kfea.fold.topology import (
+    insert_junctions,
+    merge_points,
+    on_cuts,
+    resolve_nodes,
+    split_points,
+)
 from kfea.pattern.model import Pattern
 
 log = logging.getLogger(__name__)
@@ -184,7 +190,10 @@ def from_pattern(
     panel_index = {p.id: n for n, p in enumerate(pattern.panels)}
 
     # corners and their nodes
-    polys = [p.polygon for p in pattern.panels]
+    ends = [h.line for h in folds] + [c.points for c in pattern.cuts]
+    polys = insert_junctions(
+        [p.polygon for p in pattern.panels], np.vstack(ends) if ends else np.zeros((0, 2)), tol
+    )
     sizes = np.array([len(q) for q in polys])
     start = np.concatenate([[0], np.cumsum(sizes)])
     corners = np.vstack(polys)

@@ -135,3 +135,46 @@ def resolve_nodes(
     n_keys = base.max() + 1 if m else 0
     comp = _components(n_keys, base[links]) if len(links) else np.arange(n_keys)
     return np.unique(comp[base], return_inverse=True)[1]
+
+
+def insert_junctions(
+    polys: Sequence[np.ndarray], points: np.ndarray, tol: float
+) -> list[np.ndarray]:
+    """The panel polygons with every point of ``points`` that lies inside one of their edges
+    (farther than ``tol`` from its ends, within ``tol`` of the edge) inserted as a corner there.
+
+    A fold line that stops part way along a panel edge — a cut or slit running on along the rest
+    of it — ends at such a T-junction: without the extra corner the fold's panels share no edge
+    along its line. Points that already are corners (the usual case) are skipped first.
+    """
+    from scipy.spatial import cKDTree
+
+    if len(points) == 0:
+        return list(polys)
+    corners = np.vstack(polys)
+    far, _ = cKDTree(corners).query(points, distance_upper_bound=tol)
+    points = np.unique(points[~np.isfinite(far)], axis=0)
+    if len(points) == 0:
+        return list(polys)
+    tree = cKDTree(points)
+    out = []
+    for poly in polys:
+        a, b = poly, np.roll(poly, -1, axis=0)
+        ab = b - a
+        length = np.linalg.norm(ab, axis=1)
+        near = tree.query_ball_point(0.5 * (a + b), 0.5 * length + tol)
+        if not any(near):
+            out.append(poly)
+            continue
+        rows = []
+        for e in range(len(poly)):
+            rows.append(poly[e])
+            if not near[e]:
+                continue
+            p = points[near[e]]
+            t = (p - a[e]) @ ab[e] / length[e] ** 2
+            off = np.abs((p - a[e]) @ np.array([-ab[e, 1], ab[e, 0]])) / length[e]
+            inside = (off <= tol) & (t * length[e] > tol) & ((1 - t) * length[e] > tol)
+            rows.extend(a[e] + np.sort(t[inside])[:, None] * ab[e])
+        out.append(np.array(rows))
+    return out
