@@ -51,7 +51,7 @@ from scipy import sparse
 
 from kfea.errors import ConvergenceError, InputError
 from kfea.fem.assembly import InvertedElementsError
-from kfea.fem.contact_points import LinearPoints, PenaltyAssembly
+from kfea.fem.contact_points import LinearPoints, PenaltyAssembly, clearance_and_pairs
 from kfea.fem.problem import Problem
 
 __all__ = ["ContactProblem", "DeepPenetrationError", "LinearPoints", "PenaltyContact"]
@@ -221,15 +221,7 @@ class PenaltyContact(PenaltyAssembly):
         # a slave in an end blend that carries force is in contact with the rounded corner
         # (behind several faces of a polyline: the nearest, the pair that carries the force)
         measured = (on_face & (g > -self.depth)) | active
-        behind = np.where(measured & (g < 0.0), g, -np.inf).max(axis=1)
-        clearance = np.where(measured & (g >= 0.0), g, np.inf).min(axis=1)
-        clearance = np.where(np.isfinite(behind), behind, clearance)
-        clearance = np.where(np.isfinite(clearance), clearance, corner)
-        pairs = []
-        for s in np.nonzero(active.any(axis=1))[0]:
-            candidates = np.nonzero(active[s])[0]
-            pairs.append((int(s), int(candidates[np.argmax(g[s, candidates])])))
-        return clearance, pairs
+        return clearance_and_pairs(g, measured, active, corner)
 
     def _corner_gaps(self, xs, tau, length) -> np.ndarray:
         """(n_slaves, n_corners): ``|x_s − c| − ρ`` where the slave lies between the normals

@@ -31,7 +31,7 @@ from scipy import sparse
 
 from kfea.errors import InputError
 from kfea.fem.contact import _quotient
-from kfea.fem.contact_points import LinearPoints, PenaltyAssembly
+from kfea.fem.contact_points import LinearPoints, PenaltyAssembly, clearance_and_pairs
 
 _I3, _Z3 = np.eye(3), np.zeros((3, 3))
 _E1 = np.hstack([_Z3, -_I3, _I3, _Z3])
@@ -122,17 +122,8 @@ class PenaltyContact3D(PenaltyAssembly):
         eta = np.einsum("sti,ti->st", np.cross(e1[None], v), m) / a2
         inside = (xi >= -_TOL) & (eta >= -_TOL) & (xi + eta <= 1 + _TOL)
         measured = inside & (g > -self.depth)
-        active = measured & (g < 0.0)
-        behind = np.where(active, g, -np.inf).max(axis=1)
-        clearance = np.where(measured & (g >= 0.0), g, np.inf).min(axis=1)
-        clearance = np.where(np.isfinite(behind), behind, clearance)
         nearest = np.linalg.norm(xs[:, None, :] - xm[None], axis=2).min(axis=1)
-        clearance = np.where(np.isfinite(clearance), clearance, nearest)
-        pairs = []
-        for s in np.nonzero(active.any(axis=1))[0]:
-            candidates = np.nonzero(active[s])[0]
-            pairs.append((int(s), int(candidates[np.argmax(g[s, candidates])])))
-        return clearance, pairs
+        return clearance_and_pairs(g, measured, measured & (g < 0.0), nearest)
 
     def clearance(self, u: np.ndarray) -> np.ndarray:
         """Signed clearance of every slave (negative: penetration), (n_slaves,)."""

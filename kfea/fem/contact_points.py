@@ -106,6 +106,28 @@ class LinearPoints:
         return LinearPoints(np.vstack([self.X, other.X]), sparse.vstack([self.S, other.S]).tocsr())
 
 
+def clearance_and_pairs(
+    g: np.ndarray, measured: np.ndarray, active: np.ndarray, fallback: np.ndarray
+) -> tuple[np.ndarray, list[tuple[int, int]]]:
+    """Signed clearance of each slave and its contact pair from its gaps to the master facets.
+
+    ``g`` (n_slaves, n_facets) are the signed gaps, ``measured`` where a gap counts, ``active``
+    the pairs in contact. The clearance is the deepest penetration among the measured gaps
+    (behind several facets of a polyline or surface, the least deep: the one nearest), else the
+    smallest measured gap, else ``fallback`` (n_slaves,); each slave with an active pair is
+    paired with its active facet of the largest gap.
+    """
+    behind = np.where(measured & (g < 0.0), g, -np.inf).max(axis=1)
+    clearance = np.where(measured & (g >= 0.0), g, np.inf).min(axis=1)
+    clearance = np.where(np.isfinite(behind), behind, clearance)
+    clearance = np.where(np.isfinite(clearance), clearance, fallback)
+    pairs = []
+    for s in np.nonzero(active.any(axis=1))[0]:
+        candidates = np.nonzero(active[s])[0]
+        pairs.append((int(s), int(candidates[np.argmax(g[s, candidates])])))
+    return clearance, pairs
+
+
 class PenaltyAssembly:
     """Energy, force and stiffness of a penalty contact from its ``_terms(u)``: per active pair
     the rows of ``S`` it touches, its energy, and the gradient and Hessian of that energy in
