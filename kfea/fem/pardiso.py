@@ -105,15 +105,6 @@ class PardisoFactorizer:
             self._analysed = self._current = None
             raise LinearSolveError(f"PARDISO failed in phase {phase}: {exc}") from None
 
-    def _one_based(self, A: sparse.csr_matrix) -> tuple[np.ndarray, np.ndarray]:
-        """PARDISO's 1-based ``ia, ja`` of ``A``: those :meth:`__call__` keeps for its pattern
-        while the pattern is unchanged (``pypardiso`` copies both on every call: 2 × 1.1 M
-        entries per factorisation and solve of a 100 × 100 Miura sheet's tangent)."""
-        kept = getattr(A, "one_based", None)
-        if kept is None:
-            kept = (A.indptr.astype(np.int32) + 1, A.indices.astype(np.int32) + 1)
-        return kept
-
     def _call(self, phase: int, A: sparse.csr_matrix, b: np.ndarray) -> np.ndarray:
         """One PARDISO call: ``pypardiso``'s ``_call_pardiso`` with the kept 1-based pattern, or
         ``_call_pardiso`` itself where this ``pypardiso`` lacks the attributes it uses."""
@@ -121,7 +112,7 @@ class PardisoFactorizer:
         if not self._direct:
             solver.set_phase(phase)
             return solver._call_pardiso(A, b)
-        ia, ja = self._one_based(A)
+        ia, ja = A.one_based  # kept by __call__ for its pattern
         x = np.zeros_like(b)
         error = ctypes.c_int32(0)
         int_p, double_p = ctypes.POINTER(ctypes.c_int32), ctypes.POINTER(ctypes.c_double)
@@ -179,7 +170,10 @@ class PardisoFactorizer:
         A = sparse.csr_matrix((data, indices, indptr), shape=K.shape)
         if not same or self._indices is None:
             self._indices = (indptr.astype(np.int32) + 1, indices.astype(np.int32) + 1)
-        A.one_based = self._indices  # PARDISO's ia, ja of this pattern (:meth:`_one_based`)
+        # PARDISO's 1-based ia, ja of the pattern, kept while it is unchanged (pypardiso copies
+        # both on every call: 2 × 1.1 M entries per factorisation and solve of a 100 × 100
+        # Miura sheet's tangent)
+        A.one_based = self._indices
         self._factor(A)
 
         def solve(rhs: np.ndarray) -> np.ndarray:

@@ -4,10 +4,11 @@ Positions ``x`` (N, 3) are the unknowns; supports and prescribed displacements f
 ``x``. Each iteration solves ``K_ff Δx_f = f_ext,f − T_f(x)``; only the upper triangle of
 ``K_ff`` is assembled, in the same pass as the residual, and factorised by
 :class:`~kfea.fold.linalg.TangentFactorizer` (MKL PARDISO Cholesky or LDLᵀ when the optional
-``pypardiso`` is installed, else SuperLU in symmetric mode on a nested-dissection ordering,
-:mod:`kfea.fold.ordering`), keeping the factorised tangent while it still converges and is
-cheaper than a new one (modified Newton). Load and displacement control paths are in
-:mod:`kfea.fold.control`, the MGDCM arc-length method in :mod:`kfea.fold.arclength`.
+``pypardiso`` is installed, else kfea's multifrontal LDLᵀ, with SuperLU in symmetric mode on a
+nested-dissection ordering, :mod:`kfea.fold.ordering`, where either fails), keeping the
+factorised tangent while it still converges and is cheaper than a new one (modified Newton).
+Load and displacement control paths are in :mod:`kfea.fold.control`, the MGDCM arc-length
+method in :mod:`kfea.fold.arclength`.
 """
 
 from __future__ import annotations
@@ -56,7 +57,7 @@ class NewtonOptions:
     by default: measured before the predicted-force tangent, it did not pay (bench_fold, 50-step
     folds, factorisations / solves: 50 × 50 sheet 75 / 250 with 6, 75 / 260 without).
     ``linear_solver`` and ``threads`` choose the factorisation (:func:`fold_factorizer`:
-    PARDISO when installed, else SuperLU).
+    PARDISO when installed, else the multifrontal LDLᵀ).
     """
 
     tol: float = 1e-10
@@ -159,8 +160,9 @@ def fold_factorizer(
 ) -> TangentFactorizer:
     """The factorisation of the fold Newton tangents for ``NewtonOptions.linear_solver``
     (:class:`kfea.fold.linalg.TangentFactorizer`: PARDISO Cholesky/LDLᵀ when ``pypardiso`` is
-    installed and the model has at least :data:`PARDISO_MIN_DOF` free DOFs, else SuperLU in
-    symmetric mode on the nested-dissection ``order``)."""
+    installed and the model has at least :data:`PARDISO_MIN_DOF` free DOFs, else the
+    multifrontal LDLᵀ; SuperLU in symmetric mode on the nested-dissection ``order`` where
+    either fails)."""
     return TangentFactorizer(choice, threads, n_free=n_free, order=order)
 
 
